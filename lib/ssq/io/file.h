@@ -1,0 +1,43 @@
+#pragma once
+// Reading whole inputs and writing outputs atomically. "-" means stdin/stdout.
+#include <cstddef>
+#include <sstream>
+#include <string>
+
+namespace ssq::io {
+
+// Name used in messages: the path, or "<stdin>" / "<stdout>" for "-".
+std::string display_name(const std::string& path, bool output = false);
+
+// Reads the whole file (or stdin for "-"). Refuses inputs larger than max_bytes
+// with an InputError, and unreadable files with an IoError.
+std::string read_file(const std::string& path, std::size_t max_bytes = std::size_t(4) << 30);
+
+// An output that appears only when commit() is called: a temporary file in the
+// target's folder is renamed over the target, or, for "-", the buffered bytes
+// go to stdout. Destroyed uncommitted (an exception, SIGINT, SIGTERM), it
+// leaves nothing behind.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  std::ostream& stream() { return buffer_; }
+  const std::string& path() const { return path_; }
+  void commit();
+
+ private:
+  std::string path_;
+  std::ostringstream buffer_;
+  bool committed_ = false;
+};
+
+// Convenience: writes `bytes` to `path` atomically.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+
+// Installs SIGINT/SIGTERM handlers that remove temporary files being written.
+void install_cleanup_signal_handlers();
+
+}  // namespace ssq::io

@@ -1,0 +1,97 @@
+#include "ssq/mesh/prepare.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "ssq/util/errors.h"
+#include "ssq/util/log.h"
+
+namespace ssq::mesh {
+
+bool is_triangle_soup(const PolygonSoup& soup) {
+  for (const auto& f : soup.faces)
+    if (f.size() != 3) return false;
+  return true;
+}
+
+namespace {
+
+std::string face_text(const std::vector<int>& face) {
+  std::string s;
+  for (std::size_t i = 0; i < face.size(); ++i) s += (i ? ", " : "") + std::to_string(face[i]);
+  return s;
+}
+
+}  // namespace
+
+TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const PreparePolicy& policy) {
+  auto fail = [&](const std::string& what) { throw InputError(source + ": " + what); };
+  const int nv = static_cast<int>(soup.V.rows());
+  if (soup.faces.empty()) fail("no faces");
+  for (int v = 0; v < nv; ++v)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(soup.V(v, c))) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
+
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(soup.faces.size());
+  int polygons = 0;
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    const std::string name = "face " + std::to_string(f) + " (" + face_text(face) + ")";
+    if (face.size() < 3) fail(name + " has fewer than 3 vertices");
+    for (int v : face)
+      if (v < 0 || v >= nv) fail(name + " references vertex " + std::to_string(v) + " outside [0, " +
+                                 std::to_string(nv) + ")");
+    for (std::size_t i = 0; i < face.size(); ++i)
+      for (std::size_t j = i + 1; j < face.size(); ++j)
+        if (face[i] == face[j]) fail(name + " repeats vertex " + std::to_string(face[i]));
+    if (face.size() > 3) {
+      if (!policy.triangulate_polygons) fail(name + " is not a triangle");
+      ++polygons;
+    }
+    for (std::size_t i = 1; i + 1 < face.size(); ++i) triangles.push_back({face[0], face[i], face[i + 1]});
+  }
+  if (polygons > 0)
+    log::warning(source + ": " + std::to_string(polygons) + " polygons with more than 3 sides were fan-triangulated");
+
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    Eigen::Vector3d a = soup.V.row(triangles[t][0]), b = soup.V.row(triangles[t][1]), c = soup.V.row(triangles[t][2]);
+    double twice_area = (b - a).cross(c - a).norm();
+    double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!(twice_area > 1e-12 * longest))
+      fail("zero-area triangle " + std::to_string(t) + " (vertices " + std::to_string(triangles[t][0]) + ", " +
+           std::to_string(triangles[t][1]) + ", " + std::to_string(triangles[t][2]) + ")");
+  }
+
+  // Drop unreferenced vertices, keeping the order of the others.
+  std::vector<int> new_index(nv, -1);
+  for (const auto& t : triangles)
+    for (int v : t) new_index[v] = 0;
+  int kept = 0;
+  for (int v = 0; v < nv; ++v)
+    if (new_index[v] == 0) new_index[v] = kept++;
+  if (kept < nv)
+    log::warning(source + ": dropped " + std::to_string(nv - kept) + " unreferenced vertices");
+  Vertices V(kept, 3);
+  for (int v = 0; v < nv; ++v)
+    if (new_index[v] >= 0) V.row(new_index[v]) = soup.V.row(v);
+  Faces F(static_cast<int>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) F(static_cast<int>(t), k) = new_index[triangles[t][k]];
+
+  TriMesh mesh;
+  try {
+    mesh = TriMesh(std::move(V), std::move(F));
+  } catch (const InputError& e) {
+    fail(e.what());
+  }
+  if (!policy.allow_boundary && !mesh.is_closed())
+    fail("surface is not closed: " + std::to_string(mesh.num_boundary_edges()) + " boundary edges in " +
+         std::to_string(mesh.boundary_loops().size()) + " loops (this stage needs a closed surface)");
+  if (!policy.allow_components && mesh.num_components() > 1)
+    fail("mesh has " + std::to_string(mesh.num_components()) + " connected components (expected one)");
+  return mesh;
+}
+
+}  // namespace ssq::mesh

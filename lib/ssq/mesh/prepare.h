@@ -1,0 +1,25 @@
+#pragma once
+// From a file's polygons to a checked TriMesh, with one precise message per
+// problem ("bunny.obj: non-manifold edge (12, 40) is shared by 3 faces").
+#include <string>
+
+#include "ssq/mesh/polygon_soup.h"
+#include "ssq/mesh/tri_mesh.h"
+
+namespace ssq::mesh {
+
+struct PreparePolicy {
+  bool allow_boundary = false;    // refuse meshes with boundary edges unless set
+  bool allow_components = false;  // refuse several connected components unless set
+  bool triangulate_polygons = true;  // fan-triangulate n-gons (with a warning) instead of refusing
+};
+
+// Checks, in order: non-finite coordinates, out-of-range indices, faces with
+// fewer than 3 or repeated vertices, zero-area triangles (twice the area below
+// 1e-12 times the squared longest edge), then drops unreferenced vertices with
+// a warning, builds the adjacency (non-manifold edges and vertices,
+// inconsistent orientation) and applies the policy on boundary and components.
+// \throw InputError "<source>: <problem>" on the first violation.
+TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const PreparePolicy& policy = {});
+
+}  // namespace ssq::mesh

@@ -1,0 +1,62 @@
+#include "cli.h"
+
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "ssq/io/file.h"
+#include "ssq/util/errors.h"
+#include "ssq/util/log.h"
+
+namespace ssq::cli {
+
+std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& description) {
+  auto app = std::make_unique<CLI::App>(description, name);
+  log::set_program(name);
+  app->set_version_flag("--version", std::string(name) + " (ssq) " + SSQ_VERSION);
+  app->add_flag_callback("-q,--quiet", [] { log::set_quiet(true); }, "Print no progress or information on stderr");
+  app->footer("Exit status: 0 ok, 1 failure, 2 usage, 65 bad input data, 74 I/O error, 70 internal error.\n"
+              "See " + name + "(1).\n");
+  return app;
+}
+
+int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+  io::install_cleanup_signal_handlers();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    log::error(e.what());
+    std::cerr << "Run with --help for usage.\n";
+    return kExitUsage;
+  }
+  try {
+    body();
+    return kExitOk;
+  } catch (const Error& e) {
+    log::error(e.what());
+    return e.exit_status();
+  } catch (const std::bad_alloc&) {
+    log::error("out of memory");
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    log::error(std::string("internal error: ") + e.what());
+    return kExitInternal;
+  }
+}
+
+int stage_not_available(int argc, char** argv, const std::string& name, const std::string& description,
+                        const std::string& paper_section) {
+  auto app = make_app(name, description);
+  app->allow_extras();
+  return run(*app, argc, argv, [&] {
+    throw NotAvailableError("this stage (" + paper_section + " of the paper) is not built in this version of ssq");
+  });
+}
+
+}  // namespace ssq::cli

@@ -1,0 +1,24 @@
+#pragma once
+// What every ssq tool shares: CLI11 set-up, --quiet/--version, and the one
+// place where exceptions become messages and exit statuses.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace ssq::cli {
+
+// An app named `name` with the suite's common flags (--quiet, --version).
+// `description` is the one-line summary --help shows.
+std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& description);
+
+// Parses argv, then runs body(). Exit status: 0 on success (also for --help and
+// --version), 2 for usage errors, and the status of the ssq::Error thrown
+// (1 failure, 65 bad data, 74 I/O), 70 for anything unexpected. Every error is
+// one line on stderr: "<tool>: error: <what>".
+int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
+
+// For tools whose stage is not part of this build yet: prints why and returns 1.
+int stage_not_available(int argc, char** argv, const std::string& name, const std::string& description,
+                        const std::string& paper_section);
+
+}  // namespace ssq::cli
