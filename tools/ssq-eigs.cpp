@@ -1,0 +1,250 @@
+// ssq-eigs: Laplacian (and mass) matrices → a few eigenpairs, §3.1–3.2.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "cli.h"
+#include "ssq/io/file.h"
+#include "ssq/io/matrix_market.h"
+#include "ssq/io/mesh_io.h"
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/render/colormap.h"
+#include "ssq/spectral/eigen_file.h"
+#include "ssq/spectral/eigs.h"
+#include "ssq/util/errors.h"
+#include "ssq/util/log.h"
+
+namespace {
+
+using namespace ssq;
+
+std::string metadata_value(const io::MatrixFile& file, const std::string& key) {
+  auto it = file.metadata.find(key);
+  return it == file.metadata.end() ? "" : it->second;
+}
+
+// Symmetric up to rounding: the files of ssq-laplace are symmetric by
+// construction, but a "general" file from elsewhere may not be.
+void require_symmetric(const io::SparseMatrix& A, const std::string& name) {
+  const io::SparseMatrix difference = A - io::SparseMatrix(A.transpose());
+  double largest = 0, asymmetry = 0;
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (io::SparseMatrix::InnerIterator it(A, c); it; ++it) largest = std::max(largest, std::abs(it.value()));
+  for (int c = 0; c < difference.outerSize(); ++c)
+    for (io::SparseMatrix::InnerIterator it(difference, c); it; ++it)
+      asymmetry = std::max(asymmetry, std::abs(it.value()));
+  if (asymmetry > 1e-12 * largest)
+    throw InputError(name + ": matrix is not symmetric (largest |A - A^T| entry " + std::to_string(asymmetry) +
+                     " against largest |A| entry " + std::to_string(largest) + ")");
+}
+
+void require_square(const io::SparseMatrix& A, const std::string& name) {
+  if (A.rows() != A.cols())
+    throw InputError(name + ": matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
+                     ", not square");
+  if (A.rows() < 2) throw InputError(name + ": matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.rows()) + "; a Laplacian needs at least 2 vertices");
+}
+
+io::Json matrix_provenance(const io::MatrixFile& file, const std::string& name) {
+  return {{"file", name}, {"metadata", file.metadata}};
+}
+
+std::string format_eigenvalue_table(const spectral::EigenFile& eigs) {
+  std::string out = "# index eigenvalue residual\n";
+  char line[96];
+  for (Eigen::Index i = 0; i < eigs.eigenvalues.size(); ++i) {
+    std::snprintf(line, sizeof line, "%lld %.17g %.3g\n", static_cast<long long>(i), eigs.eigenvalues(i),
+                  eigs.residuals(i));
+    out += line;
+  }
+  return out;
+}
+
+// The mesh for --export-ply, checked against the Laplacian before any solving.
+mesh::TriMesh load_export_mesh(const std::string& mesh_path, const std::string& fingerprint, int n,
+                               const std::string& l_name) {
+  mesh::PreparePolicy policy;  // the fingerprint check below is what ties the mesh to the matrix
+  policy.allow_boundary = true;
+  policy.allow_components = true;
+  mesh::TriMesh mesh = io::load_mesh(mesh_path, policy);
+  if (fingerprint.empty())
+    throw InputError(l_name + ": has no %ssq fingerprint= line, so it cannot be checked against " +
+                     io::display_name(mesh_path) + " for --export-ply");
+  mesh::require_same_mesh(mesh::fingerprint(mesh), fingerprint, l_name);
+  if (mesh.num_vertices() != n)
+    throw InputError(io::display_name(mesh_path) + ": has " + std::to_string(mesh.num_vertices()) + " vertices but " +
+                     l_name + " has " + std::to_string(n) + " rows");
+  return mesh;
+}
+
+// Eigenvector `index` as PLY vertex quality and a diverging colour
+// (blue = most negative, red = most positive, white = 0).
+std::string format_eigenvector_ply(const mesh::TriMesh& mesh, const Eigen::VectorXd& values) {
+  io::MeshAttributes attributes;
+  const double extent = std::max(values.cwiseAbs().maxCoeff(), 1e-300);
+  auto byte = [](float x) { return static_cast<unsigned char>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255)); };
+  for (Eigen::Index v = 0; v < values.size(); ++v) {
+    attributes.vertex_scalar.push_back(values(v));
+    const render::Color c = render::diverging(0.5 + 0.5 * values(v) / extent);
+    attributes.vertex_color.push_back({byte(c.r), byte(c.g), byte(c.b)});
+  }
+  return io::format_ply(io::to_soup(mesh), attributes);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string laplacian_path = "-", mass_path, output = "-", factorization = "auto", export_mesh;
+  std::vector<std::string> export_ply;
+  int k = 0, ncv = 0, max_iterations = 1000;
+  std::optional<double> sigma;
+  double tolerance = 1e-10;
+  bool binary = false, table = false;
+
+  auto app = cli::make_app("ssq-eigs", "A few eigenpairs of a mesh Laplacian (ARPACK shift-invert)");
+  app->add_option("laplacian", laplacian_path, "Stiffness matrix L (Matrix Market, from ssq-laplace); - for stdin")
+      ->capture_default_str();
+  app->add_option("--mass", mass_path, "Mass matrix M: solve L e = λ M e (without: L e = λ e)");
+  app->add_option("-k,--count", k, "Number of eigenpairs")->required()->check(CLI::PositiveNumber);
+  app->add_option("--sigma", sigma, "Return the K eigenvalues nearest this value (default: the K smallest)");
+  app->add_option("-o,--output", output, "Eigen file; - for stdout (binary when the name ends in .bin)")
+      ->capture_default_str();
+  app->add_flag("--binary", binary, "Write the binary eigen file (JSON header line + float64 block) whatever the name");
+  app->add_flag("--table", table, "Write a text table 'index eigenvalue residual' instead of the eigen file");
+  app->add_option("--ncv", ncv, "Lanczos basis size [default: max(2K+1, 20)]")->check(CLI::PositiveNumber);
+  app->add_option("--tolerance", tolerance, "ARPACK relative tolerance of the Ritz values (0 = machine precision)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app->add_option("--max-iterations", max_iterations, "ARPACK restarts before giving up")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--factorization", factorization,
+                  "L - σM factorization: auto (CHOLMOD Cholesky below the spectrum, else UMFPACK LU), cholesky, lu")
+      ->check(CLI::IsMember({"auto", "cholesky", "lu"}))
+      ->capture_default_str();
+  app->add_option("--export-ply", export_ply, "Also write eigenvector I (0-based) on the mesh as a coloured PLY")
+      ->expected(2)
+      ->type_name("I OUT.ply");
+  app->add_option("--mesh", export_mesh, "The mesh the Laplacian was built from (for --export-ply)");
+
+  return cli::run(*app, argc, argv, [&] {
+    if (!export_ply.empty() && export_mesh.empty()) throw UsageError("--export-ply needs --mesh MESH");
+    if (export_ply.empty() && !export_mesh.empty()) throw UsageError("--mesh is only used with --export-ply");
+    int export_index = -1;
+    if (!export_ply.empty()) {
+      try {
+        std::size_t used = 0;
+        export_index = std::stoi(export_ply[0], &used);
+        if (used != export_ply[0].size() || export_index < 0) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw UsageError("--export-ply: eigenvector index '" + export_ply[0] + "' is not a non-negative integer");
+      }
+      if (export_index >= k)
+        throw UsageError("--export-ply " + export_ply[0] + ": only eigenvectors 0.." + std::to_string(k - 1) +
+                         " are computed");
+    }
+    if (laplacian_path == "-" && mass_path == "-") throw UsageError("L and --mass cannot both be stdin");
+    if (sigma && !std::isfinite(*sigma)) throw UsageError("--sigma must be finite");
+    if (output != "-" && (output == laplacian_path || output == mass_path))
+      throw UsageError("-o " + output + " would overwrite an input");
+
+    const std::string l_name = io::display_name(laplacian_path);
+    const io::MatrixFile stiffness = io::read_matrix_market(laplacian_path);
+    require_square(stiffness.matrix, l_name);
+    if (metadata_value(stiffness, "kind") == "mass")
+      throw InputError(l_name + ": is a mass matrix (%ssq kind=mass); give the stiffness matrix first and the mass "
+                                "with --mass");
+    require_symmetric(stiffness.matrix, l_name);
+    const int n = static_cast<int>(stiffness.matrix.rows());
+    const std::string fingerprint = metadata_value(stiffness, "fingerprint");
+
+    std::optional<io::MatrixFile> mass;
+    std::string m_name;
+    if (!mass_path.empty()) {
+      m_name = io::display_name(mass_path);
+      mass = io::read_matrix_market(mass_path);
+      require_square(mass->matrix, m_name);
+      if (mass->matrix.rows() != n)
+        throw InputError(m_name + ": mass matrix is " + std::to_string(mass->matrix.rows()) + " x " +
+                         std::to_string(mass->matrix.cols()) + " but " + l_name + " is " + std::to_string(n) + " x " +
+                         std::to_string(n));
+      if (metadata_value(*mass, "kind") == "stiffness")
+        throw InputError(m_name + ": is a stiffness matrix (%ssq kind=stiffness), not a mass matrix");
+      const std::string mass_fingerprint = metadata_value(*mass, "fingerprint");
+      if (!fingerprint.empty() && !mass_fingerprint.empty() && fingerprint != mass_fingerprint)
+        throw InputError(m_name + ": made from another mesh than " + l_name + " (fingerprint " + mass_fingerprint +
+                         ", but " + l_name + " has " + fingerprint + ")");
+      require_symmetric(mass->matrix, m_name);
+      const Eigen::VectorXd diagonal = mass->matrix.diagonal();
+      for (int i = 0; i < n; ++i)
+        if (!(diagonal(i) > 0))
+          throw InputError(m_name + ": mass matrix has a non-positive diagonal entry " + std::to_string(diagonal(i)) +
+                           " at row " + std::to_string(i + 1));
+    }
+    std::optional<mesh::TriMesh> mesh;
+    if (export_index >= 0) mesh = load_export_mesh(export_mesh, fingerprint, n, l_name);
+    if (k >= n)
+      throw InputError(l_name + ": has " + std::to_string(n) + " rows, so at most " + std::to_string(n - 1) +
+                       " eigenpairs can be computed, not -k " + std::to_string(k));
+    if (ncv && (ncv <= k || ncv > n))
+      throw UsageError("--ncv " + std::to_string(ncv) + " must be in [K + 1, n] = [" + std::to_string(k + 1) + ", " +
+                       std::to_string(n) + "]");
+
+    spectral::EigsOptions options;
+    options.k = k;
+    options.sigma = sigma;
+    options.ncv = ncv;
+    options.tolerance = tolerance;
+    options.max_iterations = max_iterations;
+    options.factorization = factorization == "cholesky" ? spectral::Factorization::Cholesky
+                            : factorization == "lu"     ? spectral::Factorization::LU
+                                                        : spectral::Factorization::Auto;
+    const spectral::EigsResult result =
+        spectral::solve_eigenpairs(stiffness.matrix, mass ? &mass->matrix : nullptr, options);
+
+    spectral::EigenFile eigs;
+    eigs.mesh_fingerprint = fingerprint;
+    eigs.problem = mass ? "generalized" : "standard";
+    eigs.which = sigma ? "nearest" : "smallest";
+    eigs.sigma = result.shift;
+    eigs.eigenvalues = result.eigenvalues;
+    eigs.vectors = result.vectors;
+    eigs.residuals = result.residuals;
+    io::Json parameters = {{"k", k},
+                           {"sigma", sigma ? io::Json(*sigma) : io::Json(nullptr)},
+                           {"mass", !mass_path.empty()},
+                           {"ncv", result.ncv},
+                           {"tolerance", tolerance},
+                           {"max_iterations", max_iterations},
+                           {"factorization", factorization}};
+    eigs.generator = io::document_header("eigs", 1, "ssq-eigs", parameters)["generator"];
+    eigs.solver = {{"method", "arpack-ng dsaupd/dseupd, shift-invert (mode 3)"},
+                   {"factorization", result.factorization},
+                   {"ncv", result.ncv},
+                   {"tolerance", tolerance},
+                   {"iterations", result.iterations},
+                   {"operator_applications", result.operator_applications},
+                   {"converged", result.converged}};
+    eigs.laplacian = {{"stiffness", matrix_provenance(stiffness, l_name)},
+                      {"mass", mass ? matrix_provenance(*mass, m_name) : io::Json(nullptr)}};
+
+    char summary[400];
+    std::snprintf(summary, sizeof summary,
+                  "%d eigenpairs of %d x %d (%s), lambda in [%.6g, %.6g], largest residual %.2g; %s %.2f s, "
+                  "%d solves in %.2f s",
+                  k, n, n, eigs.problem.c_str(), result.eigenvalues(0), result.eigenvalues(k - 1),
+                  result.residuals.maxCoeff(), result.factorization.c_str(), result.factorization_seconds,
+                  result.operator_applications, result.iteration_seconds);
+    log::info(summary);
+
+    // Everything is computed before anything is written: a failure leaves no file.
+    const bool binary_name = output.size() >= 4 && output.compare(output.size() - 4, 4, ".bin") == 0;
+    const std::string payload =
+        table ? format_eigenvalue_table(eigs) : spectral::format_eigen_file(eigs, binary || binary_name);
+    const std::string ply =
+        mesh ? format_eigenvector_ply(*mesh, spectral::eigenvector(eigs, export_index, fingerprint, l_name)) : "";
+    io::write_file_atomically(output, payload);
+    if (mesh) io::write_file_atomically(export_ply[1], ply);
+  });
+}
