@@ -1,0 +1,52 @@
+#include "ssq/render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ssq::render {
+
+Camera Camera::fit(const Eigen::AlignedBox3d& box, const ViewDirection& view, int width, int height,
+                   double margin) {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  double az = view.azimuth * kDegree, el = view.elevation * kDegree;
+  Camera c;
+  c.toward_viewer_ = Eigen::Vector3d(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  // World y is up on screen unless we look along it; then −z (top view) or +z (bottom view) is.
+  Eigen::Vector3d world_up(0, 1, 0);
+  if (std::abs(c.toward_viewer_.y()) > 0.999999) world_up = Eigen::Vector3d(0, 0, c.toward_viewer_.y() > 0 ? -1 : 1);
+  c.right_ = world_up.cross(c.toward_viewer_).normalized();
+  c.up_ = c.toward_viewer_.cross(c.right_);
+  c.center_ = box.center();
+
+  double half_x = 0, half_y = 0;
+  for (int k = 0; k < 8; ++k) {
+    Eigen::Vector3d d = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)) - c.center_;
+    half_x = std::max(half_x, std::abs(d.dot(c.right_)));
+    half_y = std::max(half_y, std::abs(d.dot(c.up_)));
+  }
+  double pad = margin * std::min(width, height);
+  double avail_x = std::max(1.0, width / 2.0 - pad), avail_y = std::max(1.0, height / 2.0 - pad);
+  double sx = half_x > 0 ? avail_x / half_x : std::numeric_limits<double>::infinity();
+  double sy = half_y > 0 ? avail_y / half_y : std::numeric_limits<double>::infinity();
+  c.scale_ = std::min(sx, sy);
+  if (!std::isfinite(c.scale_)) c.scale_ = 1;  // a single point
+  c.screen_x_ = width / 2.0;
+  c.screen_y_ = height / 2.0;
+  return c;
+}
+
+Eigen::Vector3d Camera::project(const Eigen::Vector3d& p) const {
+  Eigen::Vector3d d = p - center_;
+  return {screen_x_ + scale_ * d.dot(right_), screen_y_ - scale_ * d.dot(up_), -d.dot(toward_viewer_)};
+}
+
+Camera Camera::scaled(double factor) const {
+  Camera c = *this;
+  c.scale_ *= factor;
+  c.screen_x_ *= factor;
+  c.screen_y_ *= factor;
+  return c;
+}
+
+}  // namespace ssq::render

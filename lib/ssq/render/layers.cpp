@@ -1,0 +1,171 @@
+#include "ssq/render/layers.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ssq/io/file.h"
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/spectral/eigen_file.h"
+#include "ssq/util/errors.h"
+
+namespace ssq::render {
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& problem) {
+  throw InputError(source + ": " + problem);
+}
+
+int vertex_index(const io::Json& value, const std::string& source, const std::string& where, int num_vertices) {
+  if (!value.is_number_integer()) fail(source, where + " is not an integer vertex index");
+  long long v = value.get<long long>();
+  if (v < 0 || v >= num_vertices)
+    fail(source, where + " = " + std::to_string(v) + " is not a vertex of the mesh (it has " +
+                     std::to_string(num_vertices) + ")");
+  return static_cast<int>(v);
+}
+
+std::vector<int> read_vertex_patch(const io::Json& array, const std::string& source, const std::string& where,
+                                   int num_vertices) {
+  if (!array.is_array() || static_cast<int>(array.size()) != num_vertices)
+    fail(source, where + " must list one patch per mesh vertex (" + std::to_string(num_vertices) + ")");
+  std::vector<int> patch(num_vertices);
+  for (int v = 0; v < num_vertices; ++v) {
+    if (!array[v].is_number_integer()) fail(source, where + "[" + std::to_string(v) + "] is not an integer");
+    patch[v] = std::max(-1, array[v].get<int>());
+  }
+  return patch;
+}
+
+void check_fingerprint(const io::Json& document, const std::string& source, const std::string& fingerprint,
+                       bool required) {
+  auto it = document.find("mesh_fingerprint");
+  if (it == document.end() || !it->is_string()) {
+    if (required) fail(source, "has no mesh_fingerprint");
+    return;
+  }
+  mesh::require_same_mesh(fingerprint, it->get<std::string>(), source);
+}
+
+// The object holding both "vertex_patch" and "uv": the document itself or one of its members.
+const io::Json* find_chart_table(const io::Json& document) {
+  auto holds = [](const io::Json& j) { return j.is_object() && j.contains("vertex_patch") && j.contains("uv"); };
+  if (holds(document)) return &document;
+  for (const auto& [key, member] : document.items())
+    if (holds(member)) return &member;
+  return nullptr;
+}
+
+}  // namespace
+
+void fit_scalar_range(ScalarLayer& layer, bool symmetric) {
+  if (layer.value.empty()) return;
+  auto [lo, hi] = std::minmax_element(layer.value.begin(), layer.value.end());
+  if (symmetric) {
+    double m = std::max(std::abs(*lo), std::abs(*hi));
+    if (m == 0) m = 1;
+    layer.low = -m;
+    layer.high = m;
+  } else {
+    layer.low = *lo;
+    layer.high = *hi;
+    if (!(layer.high > layer.low)) {
+      layer.low -= 0.5;
+      layer.high += 0.5;
+    }
+  }
+}
+
+std::vector<double> read_eigenvector(const std::string& path, int vector, const std::string& fingerprint) {
+  std::string source = io::display_name(path);
+  spectral::EigenFile eigs = spectral::read_eigen_file(path);
+  Eigen::VectorXd column = spectral::eigenvector(eigs, vector, fingerprint, source);
+  return std::vector<double>(column.data(), column.data() + column.size());
+}
+
+ComplexLayer complex_layer_from_document(const io::Json& document, const std::string& source,
+                                         const std::string& fingerprint, int num_vertices) {
+  check_fingerprint(document, source, fingerprint, true);
+  ComplexLayer layer;
+  const io::Json& nodes = document.at("nodes");
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    std::string where = "nodes[" + std::to_string(i) + "]";
+    int v = vertex_index(nodes[i].at("vertex"), source, where + ".vertex", num_vertices);
+    std::string type = nodes[i].at("type").get<std::string>();
+    NodeType t = type == "min" ? NodeType::Minimum : type == "max" ? NodeType::Maximum : NodeType::Saddle;
+    if (type != "min" && type != "max" && type != "saddle") fail(source, where + ".type '" + type + "' is unknown");
+    layer.nodes.push_back({v, t});
+  }
+  const io::Json& arcs = document.at("arcs");
+  for (std::size_t a = 0; a < arcs.size(); ++a) {
+    std::string where = "arcs[" + std::to_string(a) + "]";
+    std::vector<int> path;
+    const io::Json& p = arcs[a].at("path");
+    for (std::size_t k = 0; k < p.size(); ++k)
+      path.push_back(vertex_index(p[k], source, where + ".path[" + std::to_string(k) + "]", num_vertices));
+    const io::Json& ends = arcs[a].at("nodes");
+    for (int e = 0; e < 2; ++e) {
+      long long n = ends.at(e).get<long long>();
+      if (n < 0 || n >= static_cast<long long>(layer.nodes.size()))
+        fail(source, where + ".nodes[" + std::to_string(e) + "] = " + std::to_string(n) + " is not a node");
+      int expected = e == 0 ? path.front() : path.back();
+      if (path.empty() || layer.nodes[n].vertex != expected)
+        fail(source, where + " path does not " + (e == 0 ? "start" : "end") + " at node " + std::to_string(n));
+    }
+    layer.arc_paths.push_back(std::move(path));
+  }
+  if (document.contains("vertex_patch"))
+    layer.vertex_patch = read_vertex_patch(document.at("vertex_patch"), source, "vertex_patch", num_vertices);
+  else
+    layer.vertex_patch.assign(num_vertices, -1);
+  return layer;
+}
+
+ComplexLayer read_complex_layer(const std::string& path, const std::string& fingerprint, int num_vertices) {
+  std::string source = io::display_name(path);
+  io::Json document = io::read_document(path, "complex");
+  try {
+    return complex_layer_from_document(document, source, fingerprint, num_vertices);
+  } catch (const io::Json::exception& e) {  // a shape the schema let through but we cannot use
+    fail(source, e.what());
+  }
+}
+
+ParamLayer param_layer_from_document(const io::Json& document, const std::string& source,
+                                     const std::string& fingerprint, int num_vertices) {
+  if (!document.is_object()) fail(source, "is not a JSON object");
+  check_fingerprint(document, source, fingerprint, false);
+  const io::Json* table = find_chart_table(document);
+  if (!table) fail(source, "holds no per-vertex chart coordinates (\"vertex_patch\" and \"uv\")");
+  ParamLayer layer;
+  layer.vertex_patch = read_vertex_patch(table->at("vertex_patch"), source, "vertex_patch", num_vertices);
+  const io::Json& uv = table->at("uv");
+  if (!uv.is_array() || static_cast<int>(uv.size()) != num_vertices)
+    fail(source, "uv must list one [s, t] per mesh vertex (" + std::to_string(num_vertices) + ")");
+  layer.uv.assign(num_vertices, {0, 0});
+  for (int v = 0; v < num_vertices; ++v) {
+    const io::Json& st = uv[v];
+    if (st.is_null()) {
+      layer.vertex_patch[v] = -1;
+      continue;
+    }
+    if (!st.is_array() || st.size() != 2 || !st[0].is_number() || !st[1].is_number())
+      fail(source, "uv[" + std::to_string(v) + "] is not [s, t]");
+    layer.uv[v] = {st[0].get<double>(), st[1].get<double>()};
+    if (!std::isfinite(layer.uv[v][0]) || !std::isfinite(layer.uv[v][1]))
+      fail(source, "uv[" + std::to_string(v) + "] is not finite");
+  }
+  return layer;
+}
+
+ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices) {
+  std::string source = io::display_name(path);
+  io::Json document;
+  try {
+    document = io::Json::parse(io::read_file(path));
+  } catch (const io::Json::parse_error& e) {
+    fail(source, std::string("not JSON: ") + e.what());
+  }
+  return param_layer_from_document(document, source, fingerprint, num_vertices);
+}
+
+}  // namespace ssq::render

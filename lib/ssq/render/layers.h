@@ -1,0 +1,65 @@
+#pragma once
+// What can be drawn on a mesh, read from the suite's files. Each reader checks
+// that the file belongs to the mesh (fingerprint, vertex count) and names the
+// file in every error.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ssq/io/json_document.h"
+#include "ssq/render/colormap.h"
+
+namespace ssq::render {
+
+// A per-vertex field drawn with the diverging colour map: `low` maps to the
+// blue end and `high` to the red end.
+struct ScalarLayer {
+  std::vector<double> value;
+  double low = 0, high = 1;
+  int isolines = 0;  // evenly spaced levels strictly inside (low, high)
+};
+
+// Colour-map range: [−m, m] with m = max |value| when `symmetric`, else [min, max].
+// A constant field gets a range of width 1 around its value.
+void fit_scalar_range(ScalarLayer& layer, bool symmetric);
+
+// Column `vector` of an ssq-eigs file, after checking it was made from the mesh
+// with `fingerprint`. \throw InputError otherwise.
+std::vector<double> read_eigenvector(const std::string& path, int vector, const std::string& fingerprint);
+
+// A Morse–Smale (primal) or quasi-dual complex (the ssq-complex document).
+struct ComplexLayer {
+  struct Node {
+    int vertex;
+    NodeType type;
+  };
+  std::vector<Node> nodes;
+  std::vector<std::vector<int>> arc_paths;  // mesh vertex sequences
+  std::vector<int> vertex_patch;            // −1 for nodes (and when absent)
+};
+
+// \throw InputError "<source>: ..." for another mesh's complex, out-of-range
+// vertices, arcs whose path does not start and end at their nodes.
+ComplexLayer complex_layer_from_document(const io::Json& document, const std::string& source,
+                                         const std::string& fingerprint, int num_vertices);
+ComplexLayer read_complex_layer(const std::string& path, const std::string& fingerprint, int num_vertices);
+
+// Per-vertex chart coordinates of a parameterization over the complex: vertex
+// v has coordinates uv[v] in the chart of patch vertex_patch[v]; vertices with
+// chart −1 (nodes, or missing coordinates) have none.
+struct ParamLayer {
+  std::vector<int> vertex_patch;
+  std::vector<std::array<double, 2>> uv;
+};
+
+// The one place that knows the layout of the parameterization document, so that
+// a change of schema touches only this function. Accepted: an object holding
+// "vertex_patch" (one int per vertex) and "uv" (one [s, t] or null per vertex),
+// either at the top level or in a member object (e.g. "parameterization");
+// "mesh_fingerprint", when present at the top level, must match.
+// \throw InputError "<source>: ..." otherwise.
+ParamLayer param_layer_from_document(const io::Json& document, const std::string& source,
+                                     const std::string& fingerprint, int num_vertices);
+ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices);
+
+}  // namespace ssq::render

@@ -1,0 +1,352 @@
+#include "ssq/render/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/mesh/prepare.h"
+#include "ssq/render/colormap.h"
+#include "ssq/render/raster.h"
+#include "ssq/util/errors.h"
+
+namespace ssq::render {
+namespace {
+
+const Color kSurface{0.80f, 0.80f, 0.78f, 1};
+const Color kArc{0.06f, 0.06f, 0.06f, 1};
+const Color kWire{0.08f, 0.08f, 0.10f, 0.55f};
+const Color kNodeOutline{0.02f, 0.02f, 0.02f, 1};
+const Color kFlipped{0.95f, 0.0f, 0.0f, 1};
+// Back faces (seen only through holes or on inconsistent meshes) are tinted brown.
+const Color kBackTint{1.0f, 0.72f, 0.45f, 1};
+
+Color scaled(const Color& c, float k) { return {c.r * k, c.g * k, c.b * k, c.a}; }
+Color modulate(const Color& c, const Color& k) { return {c.r * k.r, c.g * k.g, c.b * k.b, c.a}; }
+
+// Everything the per-sample shader needs for one view, precomputed per vertex and triangle.
+struct ViewGeometry {
+  ScreenPoints screen;                 // samples
+  std::vector<Eigen::Vector3d> vertex_normal;
+  std::vector<Eigen::Vector3d> face_normal;
+  std::vector<char> front;             // triangle faces the viewer
+};
+
+// Per triangle: −1 spans several charts (or lacks coordinates), 0 well oriented, 1 flipped.
+std::vector<signed char> chart_states(const RenderMesh& mesh, const ParamLayer& param) {
+  std::vector<signed char> state(mesh.triangles.size(), -1);
+  std::vector<double> signed_area(mesh.triangles.size(), 0);
+  int num_charts = 0;
+  for (int p : param.vertex_patch) num_charts = std::max(num_charts, p + 1);
+  std::vector<double> positive(num_charts, 0), negative(num_charts, 0);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    int chart = param.vertex_patch[tri[0]];
+    if (chart < 0 || param.vertex_patch[tri[1]] != chart || param.vertex_patch[tri[2]] != chart) continue;
+    const auto &a = param.uv[tri[0]], &b = param.uv[tri[1]], &c = param.uv[tri[2]];
+    double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    signed_area[t] = area;
+    state[t] = 0;
+    (area >= 0 ? positive : negative)[chart] += 1;
+  }
+  // A chart may be mirrored as a whole (a convention of the parameterization);
+  // a triangle is flipped when it disagrees with the majority of its chart.
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (state[t] < 0) continue;
+    int chart = param.vertex_patch[mesh.triangles[t][0]];
+    bool chart_positive = positive[chart] >= negative[chart];
+    if ((signed_area[t] >= 0) != chart_positive || signed_area[t] == 0) state[t] = 1;
+  }
+  return state;
+}
+
+// Gradient (per sample) of the screen-linear function with values f at the triangle's corners.
+Eigen::Vector2d screen_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                double fa, double fb, double fc) {
+  double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  if (area == 0) return {0, 0};
+  Eigen::Vector2d ga(-(c.y() - b.y()), c.x() - b.x()), gb(-(a.y() - c.y()), a.x() - c.x());
+  ga /= area;
+  gb /= area;
+  Eigen::Vector2d gc = -(ga + gb);
+  return fa * ga + fb * gb + fc * gc;
+}
+
+// Coverage of the nearest integer level of u (restricted to [first, last]) at a
+// sample, for a line `width` samples wide.
+double level_coverage(double u, const Eigen::Vector2d& gradient, double width, double first, double last) {
+  double level = std::clamp(std::round(u), first, last);
+  double g = gradient.norm();
+  if (!(g > 0)) return 0;
+  double distance = std::abs(u - level) / g;
+  return std::clamp(width / 2 + 0.5 - distance, 0.0, 1.0);
+}
+
+int nearest_patch(const std::vector<int>& vertex_patch, const std::array<int, 3>& tri, const Eigen::Vector3d& w) {
+  int best = -1;
+  double best_weight = -1e300;
+  for (int k = 0; k < 3; ++k) {
+    int p = vertex_patch[tri[k]];
+    if (p >= 0 && w[k] > best_weight) {
+      best = p;
+      best_weight = w[k];
+    }
+  }
+  return best;
+}
+
+class TileRenderer {
+ public:
+  TileRenderer(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options, const Camera& camera,
+               int samples_x, int samples_y, double line_px)
+      : mesh_(mesh),
+        layers_(layers),
+        options_(options),
+        camera_(camera.scaled(options.supersample)),
+        ss_(options.supersample),
+        line_px_(line_px),
+        depth_(samples_x, samples_y),
+        image_(samples_x, samples_y, options.background) {}
+
+  Image run() {
+    prepare_geometry();
+    rasterize_triangles(geometry_.screen, mesh_.triangles, depth_);
+    if (layers_.param) chart_state_ = chart_states(mesh_, *layers_.param);
+    shade_surface();
+    draw_lines();
+    return image_.downsampled(ss_);
+  }
+
+ private:
+  void prepare_geometry() {
+    const int nv = static_cast<int>(mesh_.V.rows());
+    geometry_.screen.resize(nv);
+    for (int v = 0; v < nv; ++v) geometry_.screen[v] = camera_.project(mesh_.V.row(v).transpose());
+    geometry_.vertex_normal.assign(nv, Eigen::Vector3d::Zero());
+    geometry_.face_normal.resize(mesh_.triangles.size());
+    geometry_.front.resize(mesh_.triangles.size());
+    for (std::size_t t = 0; t < mesh_.triangles.size(); ++t) {
+      const auto& tri = mesh_.triangles[t];
+      Eigen::Vector3d a = mesh_.V.row(tri[0]), b = mesh_.V.row(tri[1]), c = mesh_.V.row(tri[2]);
+      Eigen::Vector3d area_normal = (b - a).cross(c - a);  // length = twice the area: area weighting
+      for (int k = 0; k < 3; ++k) geometry_.vertex_normal[tri[k]] += area_normal;
+      double len = area_normal.norm();
+      geometry_.face_normal[t] = len > 0 ? Eigen::Vector3d(area_normal / len) : camera_.toward_viewer();
+      geometry_.front[t] = geometry_.face_normal[t].dot(camera_.toward_viewer()) >= 0;
+    }
+    for (auto& n : geometry_.vertex_normal) {
+      double len = n.norm();
+      if (len > 0) n /= len;
+    }
+    light_ = (camera_.toward_viewer() + 0.45 * camera_.up() - 0.3 * camera_.right()).normalized();
+    // Lines hide behind the surface only when clearly behind it: the offset
+    // allows a surface slope of 3 across the widest line, plus a little slack.
+    double half_line_world = 0.5 * line_px_ * ss_ / camera_.pixels_per_unit();
+    depth_offset_ = 3.0 * half_line_world + 2e-3 * mesh_.box.diagonal().norm();
+  }
+
+  Color base_color(int t, const Eigen::Vector3d& w) const {
+    const auto& tri = mesh_.triangles[t];
+    const auto& P = geometry_.screen;
+    if (layers_.scalar) {
+      const ScalarLayer& s = *layers_.scalar;
+      double span = s.high - s.low;
+      double f0 = (s.value[tri[0]] - s.low) / span, f1 = (s.value[tri[1]] - s.low) / span,
+             f2 = (s.value[tri[2]] - s.low) / span;
+      double f = w[0] * f0 + w[1] * f1 + w[2] * f2;
+      Color c = diverging(f);
+      if (s.isolines > 0) {
+        double levels = s.isolines + 1;
+        Eigen::Vector2d g = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], f0 * levels, f1 * levels, f2 * levels);
+        double cover = level_coverage(f * levels, g, 1.2 * ss_, 1, s.isolines);
+        c = mix(c, Color{0.1f, 0.1f, 0.1f, 1}, static_cast<float>(0.85 * cover));
+      }
+      return c;
+    }
+    if (layers_.param) {
+      const ParamLayer& p = *layers_.param;
+      signed char state = chart_state_[t];
+      if (state < 0) return patch_tint(nearest_patch(p.vertex_patch, tri, w));
+      int chart = p.vertex_patch[tri[0]];
+      double k = options_.checker;
+      double s = k * (w[0] * p.uv[tri[0]][0] + w[1] * p.uv[tri[1]][0] + w[2] * p.uv[tri[2]][0]);
+      double tt = k * (w[0] * p.uv[tri[0]][1] + w[1] * p.uv[tri[1]][1] + w[2] * p.uv[tri[2]][1]);
+      Color c = patch_tint(chart);
+      if ((static_cast<long long>(std::floor(s)) + static_cast<long long>(std::floor(tt))) & 1) c = scaled(c, 0.72f);
+      Eigen::Vector2d gs = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * p.uv[tri[0]][0],
+                                           k * p.uv[tri[1]][0], k * p.uv[tri[2]][0]);
+      Eigen::Vector2d gt = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * p.uv[tri[0]][1],
+                                           k * p.uv[tri[1]][1], k * p.uv[tri[2]][1]);
+      double cover = std::max(level_coverage(s, gs, 0.8 * ss_, -1e18, 1e18), level_coverage(tt, gt, 0.8 * ss_, -1e18, 1e18));
+      c = mix(c, Color{0.15f, 0.15f, 0.15f, 1}, static_cast<float>(0.6 * cover));
+      if (state == 1) c = mix(c, kFlipped, 0.75f);
+      return c;
+    }
+    if (layers_.complex) return patch_tint(nearest_patch(layers_.complex->vertex_patch, tri, w));
+    return kSurface;
+  }
+
+  void shade_surface() {
+    for (int y = 0; y < depth_.height(); ++y)
+      for (int x = 0; x < depth_.width(); ++x) {
+        int t = depth_.triangle(x, y);
+        if (t < 0) continue;
+        const auto& tri = mesh_.triangles[t];
+        Eigen::Vector3d w = barycentric(geometry_.screen[tri[0]], geometry_.screen[tri[1]], geometry_.screen[tri[2]], x, y);
+        Color c = base_color(t, w);
+        if (options_.lighting) {
+          Eigen::Vector3d n = geometry_.face_normal[t];
+          if (options_.smooth_shading) {
+            Eigen::Vector3d s = w[0] * geometry_.vertex_normal[tri[0]] + w[1] * geometry_.vertex_normal[tri[1]] +
+                                w[2] * geometry_.vertex_normal[tri[2]];
+            double len = s.norm();
+            if (len > 0) n = s / len;
+          }
+          if (!geometry_.front[t]) n = -n;
+          double diffuse = std::max(0.0, n.dot(light_));
+          c = scaled(c, static_cast<float>(0.32 + 0.68 * diffuse));
+        }
+        if (!geometry_.front[t]) c = modulate(c, kBackTint);
+        c.a = 1;
+        image_.set(x, y, c);
+      }
+  }
+
+  void draw_lines() {
+    const auto& P = geometry_.screen;
+    if (layers_.wire) {
+      LineStyle wire{kWire, std::max(1.0, 0.35 * line_px_) * ss_, depth_offset_};
+      for (const auto& e : mesh_.edges) draw_segment(image_, &depth_, P[e[0]], P[e[1]], wire);
+    }
+    if (layers_.complex) {
+      LineStyle arc{kArc, line_px_ * ss_, depth_offset_};
+      for (const auto& path : layers_.complex->arc_paths) {
+        ScreenPoints points;
+        points.reserve(path.size());
+        for (int v : path) points.push_back(P[v]);
+        draw_polyline(image_, &depth_, points, arc);
+      }
+      double radius = 2.1 * line_px_ * ss_;
+      for (const auto& node : layers_.complex->nodes)
+        draw_disc(image_, &depth_, P[node.vertex], radius, node_color(node.type), kNodeOutline, 0.35 * radius,
+                  depth_offset_);
+    }
+  }
+
+  const RenderMesh& mesh_;
+  const Layers& layers_;
+  const RenderOptions& options_;
+  Camera camera_;
+  int ss_;
+  double line_px_;
+  DepthBuffer depth_;
+  Image image_;
+  ViewGeometry geometry_;
+  std::vector<signed char> chart_state_;
+  Eigen::Vector3d light_;
+  double depth_offset_ = 0;
+};
+
+void check_layer_size(std::size_t size, const RenderMesh& mesh, const char* what) {
+  if (size != static_cast<std::size_t>(mesh.V.rows()))
+    throw InputError(std::string(what) + " has " + std::to_string(size) + " entries, but the mesh has " +
+                     std::to_string(mesh.V.rows()) + " vertices");
+}
+
+}  // namespace
+
+RenderMesh make_render_mesh(const mesh::PolygonSoup& soup, const std::string& source) {
+  const int nv = static_cast<int>(soup.V.rows());
+  if (soup.faces.empty()) throw InputError(source + ": the mesh has no faces");
+  RenderMesh mesh;
+  mesh.render_vertex.assign(nv, -1);
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    if (face.size() < 3) throw InputError(source + ": face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (int v : face) {
+      if (v < 0 || v >= nv)
+        throw InputError(source + ": face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+                         ", but there are " + std::to_string(nv));
+      mesh.render_vertex[v] = 0;
+    }
+  }
+  int used = 0;
+  for (int v = 0; v < nv; ++v)
+    if (mesh.render_vertex[v] == 0) mesh.render_vertex[v] = used++;
+  mesh.V.resize(used, 3);
+  for (int v = 0; v < nv; ++v)
+    if (mesh.render_vertex[v] >= 0) mesh.V.row(mesh.render_vertex[v]) = soup.V.row(v);
+  std::set<std::pair<int, int>> edges;
+  for (const auto& face : soup.faces) {
+    const int n = static_cast<int>(face.size());
+    for (int k = 1; k + 1 < n; ++k)
+      mesh.triangles.push_back(
+          {mesh.render_vertex[face[0]], mesh.render_vertex[face[k]], mesh.render_vertex[face[k + 1]]});
+    for (int k = 0; k < n; ++k) {
+      int a = mesh.render_vertex[face[k]], b = mesh.render_vertex[face[(k + 1) % n]];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  for (const auto& [a, b] : edges) mesh.edges.push_back({a, b});
+  mesh.box.setEmpty();
+  for (int v = 0; v < used; ++v) mesh.box.extend(Eigen::Vector3d(mesh.V.row(v).transpose()));
+  return mesh;
+}
+
+std::string soup_fingerprint(const mesh::PolygonSoup& soup, const std::string& source) {
+  mesh::PreparePolicy policy;
+  policy.allow_boundary = true;
+  policy.allow_components = true;
+  return mesh::fingerprint(mesh::prepare_mesh(soup, source, policy));
+}
+
+std::vector<double> per_render_vertex(const RenderMesh& mesh, const std::vector<double>& file_values) {
+  std::vector<double> out(static_cast<std::size_t>(mesh.V.rows()));
+  for (std::size_t v = 0; v < file_values.size() && v < mesh.render_vertex.size(); ++v)
+    if (mesh.render_vertex[v] >= 0) out[mesh.render_vertex[v]] = file_values[v];
+  return out;
+}
+
+std::vector<ViewDirection> contact_sheet_views() {
+  const double el = std::atan(1.0 / std::sqrt(2.0)) * 180.0 / 3.14159265358979323846;  // 35.26°
+  return {{45, el}, {225, el}, {135, -el}, {315, -el}};
+}
+
+Tile view_tile(const RenderMesh& mesh, const RenderOptions& options, int view) {
+  const int n = static_cast<int>(options.views.size());
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int rows = (n + columns - 1) / columns;
+  Tile tile{0, 0, options.width / columns, options.height / rows, Camera{}};
+  tile.x0 = (view % columns) * tile.width;
+  tile.y0 = (view / columns) * tile.height;
+  tile.camera = Camera::fit(mesh.box, options.views[view], tile.width, tile.height);
+  return tile;
+}
+
+Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options) {
+  if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384)
+    throw UsageError("picture size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+                     " is outside 1x1 .. 16384x16384");
+  if (options.supersample < 1 || options.supersample > 4) throw UsageError("supersampling must be 1 to 4");
+  if (options.views.empty()) throw UsageError("no view to render");
+  if (layers.scalar) {
+    check_layer_size(layers.scalar->value.size(), mesh, "the scalar layer");
+    if (!(layers.scalar->high > layers.scalar->low)) throw UsageError("the colour-map range is empty");
+  }
+  if (layers.complex) check_layer_size(layers.complex->vertex_patch.size(), mesh, "the complex's vertex_patch");
+  if (layers.param) check_layer_size(layers.param->uv.size(), mesh, "the parameterization");
+
+  Image picture(options.width, options.height, options.background);
+  for (int view = 0; view < static_cast<int>(options.views.size()); ++view) {
+    Tile tile = view_tile(mesh, options, view);
+    if (tile.width < 1 || tile.height < 1) throw UsageError("the picture is too small for its views");
+    double line_px = options.line_width > 0 ? options.line_width
+                                            : std::max(1.5, std::min(tile.width, tile.height) / 300.0);
+    TileRenderer renderer(mesh, layers, options, tile.camera, tile.width * options.supersample,
+                          tile.height * options.supersample, line_px);
+    picture.paste(renderer.run(), tile.x0, tile.y0);
+  }
+  return picture;
+}
+
+}  // namespace ssq::render
