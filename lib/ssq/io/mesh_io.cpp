@@ -46,6 +46,38 @@ MeshFormat sniff(const std::string& bytes, const std::string& path) {
 }
 
 // ---- OBJ ------------------------------------------------------------------
+// tinyobjloader's number parser is not correctly rounded, so positions would
+// differ from the file's text in the last bits (and a written OBJ would not
+// read back exactly). Re-read the "v" lines with std::from_chars; if they
+// cannot be matched one-to-one with tinyobjloader's vertices, keep its values.
+void reread_obj_positions(const std::string& bytes, mesh::Vertices& V) {
+  mesh::Vertices exact(V.rows(), 3);
+  int count = 0;
+  std::size_t pos = 0;
+  while (pos < bytes.size()) {
+    std::size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) end = bytes.size();
+    std::size_t p = pos;
+    while (p < end && (bytes[p] == ' ' || bytes[p] == '\t')) ++p;
+    if (p + 1 < end && bytes[p] == 'v' && (bytes[p + 1] == ' ' || bytes[p + 1] == '\t')) {
+      if (count >= V.rows()) return;
+      p += 2;
+      for (int c = 0; c < 3; ++c) {
+        while (p < end && (bytes[p] == ' ' || bytes[p] == '\t')) ++p;
+        if (p < end && bytes[p] == '+') ++p;
+        double x;
+        auto result = std::from_chars(bytes.data() + p, bytes.data() + end, x);
+        if (result.ec != std::errc()) return;
+        exact(count, c) = x;
+        p = static_cast<std::size_t>(result.ptr - bytes.data());
+      }
+      ++count;
+    }
+    pos = end + 1;
+  }
+  if (count == V.rows()) V = exact;
+}
+
 PolygonSoup parse_obj(const std::string& bytes, const std::string& source) {
   for (unsigned char c : bytes.substr(0, 4096))
     if (c == 0) malformed(source, "binary data where OBJ text was expected");
@@ -65,6 +97,7 @@ PolygonSoup parse_obj(const std::string& bytes, const std::string& source) {
   soup.V.resize(nv, 3);
   for (int v = 0; v < nv; ++v)
     for (int c = 0; c < 3; ++c) soup.V(v, c) = attrib.vertices[3 * v + c];
+  reread_obj_positions(bytes, soup.V);
   for (const auto& shape : reader.GetShapes()) {
     std::size_t offset = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {

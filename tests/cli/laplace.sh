@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# ssq-laplace as a Unix filter: stdin/stdout, files, formats, metadata.
+source "$(dirname "$0")/lib.sh"
+
+ssq-generate torus --major 16 --minor 10 -o torus.obj
+ssq-generate torus --major 16 --minor 10 -o torus.ply
+
+ssq-laplace torus.obj -o L.mtx --mass M.mtx
+ssq-laplace - < torus.obj > L.stdin.mtx
+ssq-laplace --format ply - < torus.ply > L.ply.mtx
+ssq-laplace torus.ply -q > L.q.mtx 2> quiet.err
+[ ! -s quiet.err ] || fail "--quiet still printed: $(cat quiet.err)"
+
+# Same matrix whichever way the mesh arrives (only the %ssq source line differs).
+strip() { grep -v '^%ssq source=' "$1"; }
+diff <(strip L.mtx) <(strip L.stdin.mtx) >/dev/null || fail "stdin and file give different matrices"
+diff <(strip L.mtx) <(strip L.ply.mtx) >/dev/null || fail "PLY and OBJ give different matrices"
+
+head -1 L.mtx | grep -q '^%%MatrixMarket matrix coordinate real symmetric$' || fail "not symmetric coordinate"
+grep -q '^%ssq kind=stiffness$' L.mtx || fail "no kind metadata"
+grep -q '^%ssq kind=mass$' M.mtx || fail "mass has no kind metadata"
+grep -q '^%ssq fingerprint=fnv1a64:[0-9a-f]\{16\}$' L.mtx || fail "no fingerprint"
+[ "$(grep '^%ssq fingerprint' L.mtx)" = "$(grep '^%ssq fingerprint' M.mtx)" ] || fail "L and M fingerprints differ"
+grep -q '^160 160 ' L.mtx || fail "wrong size line: $(grep -v '^%' L.mtx | head -1)"
+
+# Row sums vanish (L·1 = 0) and the mass sums to the area of the torus (4π²Rr, minus sampling error).
+awk '!/^%/ && NF==3 && !size {size=1; next} !/^%/ && NF==3 {s[$1]+=$3; if ($1!=$2) s[$2]+=$3}
+     END {for (i in s) if (s[i] > 1e-9 || s[i] < -1e-9) {print "row", i, s[i]; exit 1}}' L.mtx || fail "L·1 ≠ 0"
+area=$(awk '!/^%/ && NF==3 && !size {size=1; next} !/^%/ {a+=$3} END {printf "%.6f", a}' M.mtx)
+awk -v a="$area" 'BEGIN {exact = 4*3.14159265358979*3.14159265358979*1.0*0.35; if (a < 0.95*exact || a > exact) exit 1}' ||
+  fail "mass sum $area is not the torus area"
+
+# Graph weights pair with the degree mass.
+ssq-laplace torus.obj --weights graph --mass D.mtx -o G.mtx
+grep -q '^%ssq mass_type=degree$' D.mtx || fail "graph weights did not default to the degree mass"
+awk '!/^%/ && NF==3 && !size {size=1; next} !/^%/ && $1==$2 && $3 != 6 {exit 1}' G.mtx || fail "graph diagonal is not the valence"
+
+# Feature shift: detected vertices get σ on the diagonal.
+ssq-generate genus --genus 0 --resolution 3 -o box.obj
+ssq-laplace box.obj --feature-angle 30 --feature-shift 2.5 -o F.mtx
+grep -q '^%ssq feature_shift=2.5' F.mtx || fail "feature shift not recorded"
+grep -q '^%ssq feature_vertices=0$' F.mtx && fail "no feature vertex detected on the rounded box"
+
+# A Neumann grid needs the option.
+ssq-generate grid -n 15 -o grid.obj
+expect_status 65 ssq-laplace grid.obj -o out.mtx
+ssq-laplace grid.obj --allow-boundary -o grid.mtx
+no_leftovers
+echo "laplace: ok"
