@@ -158,7 +158,7 @@ class TileRenderer {
       if (s.isolines > 0) {
         double levels = s.isolines + 1;
         Eigen::Vector2d g = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], f0 * levels, f1 * levels, f2 * levels);
-        double cover = level_coverage(f * levels, g, 1.2 * ss_, 1, s.isolines);
+        double cover = level_coverage(f * levels, g, 1.5 * ss_, 1, s.isolines);
         c = mix(c, Color{0.1f, 0.1f, 0.1f, 1}, static_cast<float>(0.85 * cover));
       }
       return c;
@@ -341,7 +341,7 @@ Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& 
     Tile tile = view_tile(mesh, options, view);
     if (tile.width < 1 || tile.height < 1) throw UsageError("the picture is too small for its views");
     double line_px = options.line_width > 0 ? options.line_width
-                                            : std::max(1.5, std::min(tile.width, tile.height) / 300.0);
+                                            : std::max(2.0, std::min(tile.width, tile.height) / 250.0);
     TileRenderer renderer(mesh, layers, options, tile.camera, tile.width * options.supersample,
                           tile.height * options.supersample, line_px);
     picture.paste(renderer.run(), tile.x0, tile.y0);
