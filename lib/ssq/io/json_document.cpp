@@ -48,7 +48,7 @@ Json parse_document(const std::string& bytes, const std::string& source, const s
   Json document;
   try {
     document = Json::parse(bytes);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for numbers like 1e99999
     std::string what = e.what();
     auto colon = what.find("] ");
     throw InputError(source + ": not valid JSON (" + (colon == std::string::npos ? what : what.substr(colon + 2)) + ")");
