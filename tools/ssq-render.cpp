@@ -6,7 +6,6 @@
 #include "cli.h"
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
-#include "ssq/io/value_list.h"
 #include "ssq/render/scene.h"
 #include "ssq/render/spectrum.h"
 #include "ssq/util/errors.h"
@@ -121,7 +120,7 @@ int main(int argc, char** argv) {
     const int n = static_cast<int>(mesh.V.rows());
     // Derived files (eigenvectors, complexes, parameterizations) name the mesh they came from.
     std::optional<std::string> fingerprint;
-    auto mesh_fingerprint = [&]() -> const std::string& {
+    auto mesh_fingerprint = [&]() -> std::string {
       if (!fingerprint) fingerprint = render::soup_fingerprint(soup, mesh_name);
       return *fingerprint;
     };
@@ -129,17 +128,10 @@ int main(int argc, char** argv) {
     std::optional<render::ScalarLayer> scalar;
     if (!scalar_path.empty()) {
       scalar.emplace();
-      const std::string head = io::read_file(scalar_path).substr(0, 256);
-      const bool eigen_file = head.find_first_not_of(" \t\r\n") != std::string::npos &&
-                              head[head.find_first_not_of(" \t\r\n")] == '{';
-      if (eigen_file) {
-        if (vector < 0) throw UsageError("--scalar " + scalar_path + " is an eigen file: choose a column with --vector");
-        scalar->value = render::read_eigenvector(scalar_path, vector, mesh_fingerprint());
-      } else {
-        if (vector >= 0) throw UsageError("--vector needs an eigen file, but " + scalar_path + " is a value list");
-        scalar->value = render::per_render_vertex(mesh, io::read_scalar_file(scalar_path, soup.V.rows()));
-      }
-      render::fit_scalar_range(*scalar, eigen_file);
+      const render::ScalarSource field =
+          render::read_scalar_source(scalar_path, vector, mesh_fingerprint, soup.V.rows());
+      scalar->value = field.eigen_file ? field.values : render::per_render_vertex(mesh, field.values);
+      render::fit_scalar_range(*scalar, field.eigen_file);
       if (!range.empty()) std::tie(scalar->low, scalar->high) = parse_pair(range, ',', "--range");
       scalar->isolines = isolines;
     } else if (!range.empty()) {

@@ -6,8 +6,7 @@
 
 namespace ssq::render {
 
-Camera Camera::fit(const Eigen::AlignedBox3d& box, const ViewDirection& view, int width, int height,
-                   double margin) {
+Camera Camera::fit(const Points& points, const ViewDirection& view, int width, int height, double margin) {
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
   double az = view.azimuth * kDegree, el = view.elevation * kDegree;
   Camera c;
@@ -17,14 +16,21 @@ Camera Camera::fit(const Eigen::AlignedBox3d& box, const ViewDirection& view, in
   if (std::abs(c.toward_viewer_.y()) > 0.999999) world_up = Eigen::Vector3d(0, 0, c.toward_viewer_.y() > 0 ? -1 : 1);
   c.right_ = world_up.cross(c.toward_viewer_).normalized();
   c.up_ = c.toward_viewer_.cross(c.right_);
-  c.center_ = box.center();
 
-  double half_x = 0, half_y = 0;
-  for (int k = 0; k < 8; ++k) {
-    Eigen::Vector3d d = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)) - c.center_;
-    half_x = std::max(half_x, std::abs(d.dot(c.right_)));
-    half_y = std::max(half_y, std::abs(d.dot(c.up_)));
+  double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x, lo_z = lo_x,
+         hi_z = -lo_x;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    Eigen::Vector3d p = points.row(i).transpose();
+    lo_x = std::min(lo_x, p.dot(c.right_));
+    hi_x = std::max(hi_x, p.dot(c.right_));
+    lo_y = std::min(lo_y, p.dot(c.up_));
+    hi_y = std::max(hi_y, p.dot(c.up_));
+    lo_z = std::min(lo_z, p.dot(c.toward_viewer_));
+    hi_z = std::max(hi_z, p.dot(c.toward_viewer_));
   }
+  if (points.rows() == 0) lo_x = hi_x = lo_y = hi_y = lo_z = hi_z = 0;
+  c.center_ = (lo_x + hi_x) / 2 * c.right_ + (lo_y + hi_y) / 2 * c.up_ + (lo_z + hi_z) / 2 * c.toward_viewer_;
+  double half_x = (hi_x - lo_x) / 2, half_y = (hi_y - lo_y) / 2;
   double pad = margin * std::min(width, height);
   double avail_x = std::max(1.0, width / 2.0 - pad), avail_y = std::max(1.0, height / 2.0 - pad);
   double sx = half_x > 0 ? avail_x / half_x : std::numeric_limits<double>::infinity();

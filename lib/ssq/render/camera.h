@@ -1,9 +1,8 @@
 #pragma once
-// An orthographic camera fitted to a bounding box. Screen coordinates are
-// continuous: pixel (i, j) covers [i, i+1) × [j, j+1), x to the right, y down;
-// depth grows away from the viewer, in world units.
+// An orthographic camera fitted to the screen-space bounding box of a shape.
+// Screen coordinates are continuous: pixel (i, j) covers [i, i+1) × [j, j+1),
+// x to the right, y down; depth grows away from the viewer, in world units.
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace ssq::render {
 
@@ -17,12 +16,13 @@ struct ViewDirection {
 
 class Camera {
  public:
-  // The view from `view` scaled so that the box's eight corners, projected,
-  // fit a width × height viewport with `margin` (a fraction of the smaller
-  // side) on every side, centred.
-  // \pre width, height > 0; the box is not empty.
-  static Camera fit(const Eigen::AlignedBox3d& box, const ViewDirection& view, int width, int height,
-                    double margin = 0.04);
+  using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+  // The view from `view`, scaled and centred so that the bounding rectangle of
+  // the projected points fills a width × height viewport but for `margin` (a
+  // fraction of the smaller side) on every side.
+  // \pre width, height > 0; at least one point.
+  static Camera fit(const Points& points, const ViewDirection& view, int width, int height, double margin = 0.04);
 
   // (x, y) in pixels and depth.
   Eigen::Vector3d project(const Eigen::Vector3d& p) const;

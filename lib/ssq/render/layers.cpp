@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ssq/io/file.h"
+#include "ssq/io/text_format.h"
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/spectral/eigen_file.h"
 #include "ssq/util/errors.h"
@@ -75,11 +76,33 @@ void fit_scalar_range(ScalarLayer& layer, bool symmetric) {
   }
 }
 
-std::vector<double> read_eigenvector(const std::string& path, int vector, const std::string& fingerprint) {
-  std::string source = io::display_name(path);
-  spectral::EigenFile eigs = spectral::read_eigen_file(path);
-  Eigen::VectorXd column = spectral::eigenvector(eigs, vector, fingerprint, source);
-  return std::vector<double>(column.data(), column.data() + column.size());
+ScalarSource read_scalar_source(const std::string& path, int vector, const std::function<std::string()>& fingerprint,
+                                std::size_t file_vertices) {
+  const std::string source = io::display_name(path);
+  const std::string bytes = io::read_file(path);
+  ScalarSource result;
+  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+  result.eigen_file = first != std::string::npos && bytes[first] == '{';
+  if (result.eigen_file) {
+    if (vector < 0) throw UsageError(source + " is an eigen file: choose a column with --vector");
+    const spectral::EigenFile eigs = spectral::parse_eigen_file(bytes, source);
+    const Eigen::VectorXd column = spectral::eigenvector(eigs, vector, fingerprint(), source);
+    result.values.assign(column.data(), column.data() + column.size());
+    return result;
+  }
+  if (vector >= 0) throw UsageError("--vector needs an eigen file, but " + source + " is a value list");
+  io::TextScanner in(bytes, source);
+  while (!in.at_end()) {
+    if (result.values.size() == file_vertices)
+      in.fail("more than the " + std::to_string(file_vertices) + " values expected (one per vertex)");
+    const double x = in.real("scalar value");
+    if (!std::isfinite(x)) in.fail("non-finite value");
+    result.values.push_back(x);
+  }
+  if (result.values.size() != file_vertices)
+    fail(source, std::to_string(result.values.size()) + " values, but the mesh has " + std::to_string(file_vertices) +
+                     " vertices");
+  return result;
 }
 
 ComplexLayer complex_layer_from_document(const io::Json& document, const std::string& source,

@@ -3,6 +3,7 @@
 // that the file belongs to the mesh (fingerprint, vertex count) and names the
 // file in every error.
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,18 @@ struct ScalarLayer {
 // A constant field gets a range of width 1 around its value.
 void fit_scalar_range(ScalarLayer& layer, bool symmetric);
 
-// Column `vector` of an ssq-eigs file, after checking it was made from the mesh
-// with `fingerprint`. \throw InputError otherwise.
-std::vector<double> read_eigenvector(const std::string& path, int vector, const std::string& fingerprint);
+// The field of `--scalar PATH`, read once (so "-" works): an ssq-eigs file
+// (JSON or binary, recognised by its leading '{') gives its column `vector`,
+// checked against the mesh's fingerprint(), per mesh vertex; anything else is
+// a value list of `file_vertices` numbers ('#' comments allowed), per file vertex.
+struct ScalarSource {
+  bool eigen_file = false;
+  std::vector<double> values;
+};
+// \throw UsageError when `vector` is given (≥ 0) for a value list or missing
+//        (< 0) for an eigen file; InputError "<file>: ..." for bad contents.
+ScalarSource read_scalar_source(const std::string& path, int vector, const std::function<std::string()>& fingerprint,
+                                std::size_t file_vertices);
 
 // A Morse–Smale (primal) or quasi-dual complex (the ssq-complex document).
 struct ComplexLayer {

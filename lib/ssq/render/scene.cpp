@@ -319,7 +319,7 @@ Tile view_tile(const RenderMesh& mesh, const RenderOptions& options, int view) {
   Tile tile{0, 0, options.width / columns, options.height / rows, Camera{}};
   tile.x0 = (view % columns) * tile.width;
   tile.y0 = (view / columns) * tile.height;
-  tile.camera = Camera::fit(mesh.box, options.views[view], tile.width, tile.height);
+  tile.camera = Camera::fit(mesh.V, options.views[view], tile.width, tile.height);
   return tile;
 }
 

@@ -302,27 +302,21 @@ SpectrumTable read_spectrum_table(const std::string& path) {
   std::string start = trim(text.substr(0, 64));
   SpectrumTable table;
   if (!start.empty() && (start[0] == '{' || start[0] == '[')) {
-    io::Json doc;
-    try {
-      doc = io::Json::parse(text);
-    } catch (const io::Json::parse_error& e) {
-      fail(source, std::string("not JSON: ") + e.what());
-    }
-    if (doc.is_object() && doc.value("format", "") == "ssq-eigs") {
-      // stdin cannot be read twice: there the validated document's eigenvalues are taken as they are.
-      std::vector<double> lambdas;
-      if (path == "-") {
-        io::validate_document(doc, source, "eigs");
-        lambdas = doc.at("eigenvalues").get<std::vector<double>>();
-      } else {
-        spectral::EigenFile eigs = spectral::read_eigen_file(path);
-        lambdas.assign(eigs.eigenvalues.data(), eigs.eigenvalues.data() + eigs.eigenvalues.size());
-      }
-      for (std::size_t i = 0; i < lambdas.size(); ++i) {
-        table.index.push_back(static_cast<int>(i));
-        table.eigenvalue.push_back(lambdas[i]);
+    // An eigen file is recognised from its first line (the binary encoding has only that line as JSON).
+    const io::Json first_line = io::Json::parse(text.substr(0, text.find('\n')), nullptr, false);
+    if (first_line.is_object() && first_line.value("format", "") == "ssq-eigs") {
+      const spectral::EigenFile eigs = spectral::parse_eigen_file(text, source);
+      for (int i = 0; i < eigs.eigenvalues.size(); ++i) {
+        table.index.push_back(i);
+        table.eigenvalue.push_back(eigs.eigenvalues(i));
       }
     } else {
+      io::Json doc;
+      try {
+        doc = io::Json::parse(text);
+      } catch (const io::Json::parse_error& e) {
+        fail(source, std::string("not JSON: ") + e.what());
+      }
       try {
         table = parse_json_table(doc, source);
       } catch (const io::Json::exception& e) {

@@ -75,7 +75,7 @@ TEST_CASE("a cube seen along an axis is a square of side 2 units", "[render]") {
 }
 
 TEST_CASE("the camera puts the viewer where the view direction says", "[render]") {
-  Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
+  const render::Camera::Points box = test::cube_soup().V;
   render::Camera front = render::Camera::fit(box, {0, 0}, 100, 100);
   CHECK(front.toward_viewer().isApprox(Eigen::Vector3d(0, 0, 1)));
   // +x is to the right, +y up (smaller pixel row), +z nearer.
@@ -87,6 +87,9 @@ TEST_CASE("the camera puts the viewer where the view direction says", "[render]"
   render::Camera top = render::Camera::fit(box, {0, 90}, 100, 100);
   CHECK(top.toward_viewer().isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));
   CHECK(std::isfinite(top.project({0, 0, 1}).y()));
+  // Fitted: the cube's front face spans the picture but for the 4 % margins.
+  CHECK(front.project({-1, 0, 0}).x() == Approx(4));
+  CHECK(front.project({1, 0, 0}).x() == Approx(96));
 }
 
 TEST_CASE("triangles sharing an edge cover each sample once", "[render]") {
