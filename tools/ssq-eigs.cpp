@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   int k = 0, ncv = 0, max_iterations = 1000;
   std::optional<double> sigma;
   double tolerance = 1e-10;
-  bool binary = false, table = false;
+  bool binary = false, table = false, no_verify = false;
 
   auto app = cli::make_app("ssq-eigs", "A few eigenpairs of a mesh Laplacian (ARPACK shift-invert)");
   app->add_option("laplacian", laplacian_path, "Stiffness matrix L (Matrix Market, from ssq-laplace); - for stdin")
@@ -123,6 +123,8 @@ int main(int argc, char** argv) {
                   "L - σM factorization: auto (CHOLMOD Cholesky below the spectrum, else UMFPACK LU), cholesky, lu")
       ->check(CLI::IsMember({"auto", "cholesky", "lu"}))
       ->capture_default_str();
+  app->add_flag("--no-verify", no_verify,
+                "Skip the Sylvester inertia count that catches missed copies of repeated eigenvalues");
   app->add_option("--export-ply", export_ply, "Also write eigenvector I (0-based) on the mesh as a coloured PLY")
       ->expected(2)
       ->type_name("I OUT.ply");
@@ -197,6 +199,7 @@ int main(int argc, char** argv) {
     options.ncv = ncv;
     options.tolerance = tolerance;
     options.max_iterations = max_iterations;
+    options.verify_count = !no_verify;
     options.factorization = factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
                                                         : spectral::Factorization::Auto;
@@ -217,7 +220,8 @@ int main(int argc, char** argv) {
                            {"ncv", result.ncv},
                            {"tolerance", tolerance},
                            {"max_iterations", max_iterations},
-                           {"factorization", factorization}};
+                           {"factorization", factorization},
+                           {"verify", !no_verify}};
     eigs.generator = io::document_header("eigs", 1, "ssq-eigs", parameters)["generator"];
     eigs.solver = {{"method", "arpack-ng dsaupd/dseupd, shift-invert (mode 3)"},
                    {"factorization", result.factorization},
@@ -225,7 +229,10 @@ int main(int argc, char** argv) {
                    {"tolerance", tolerance},
                    {"iterations", result.iterations},
                    {"operator_applications", result.operator_applications},
-                   {"converged", result.converged}};
+                   {"converged", result.converged},
+                   {"eigenvalues_below_sigma", result.eigenvalues_below_shift >= 0
+                                                   ? io::Json(result.eigenvalues_below_shift)
+                                                   : io::Json(nullptr)}};
     eigs.laplacian = {{"stiffness", matrix_provenance(stiffness, l_name)},
                       {"mass", mass ? matrix_provenance(*mass, m_name) : io::Json(nullptr)}};
 

@@ -2,8 +2,9 @@
 
 #include <arpack.h>
 
-#include <Eigen/CholmodSupport>
-#include <Eigen/UmfPackSupport>
+#include <cholmod.h>
+#include <umfpack.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,40 +40,144 @@ class ShiftedInverse {
   virtual std::string name() const = 0;
 };
 
-class CholeskyInverse : public ShiftedInverse {
+// CHOLMOD, called directly rather than through Eigen's wrapper so that the
+// solve workspaces are allocated once (per-solve allocations of n doubles
+// cost page faults that were a tenth of the whole run at 50k vertices).
+// Either supernodal LLᵀ (positive definite only) or simplicial LDLᵀ without
+// pivoting, which also factors an indefinite L − σM and gives its inertia.
+class CholmodInverse : public ShiftedInverse {
  public:
-  // Returns false when A is not positive definite.
+  explicit CholmodInverse(bool supernodal_llt) : supernodal_llt_(supernodal_llt) {
+    cholmod_start(&common_);
+    common_.print = 0;  // failures are reported through our exceptions, not on stderr
+  }
+  ~CholmodInverse() override {
+    cholmod_free_factor(&factor_, &common_);
+    cholmod_free_dense(&x_, &common_);
+    cholmod_free_dense(&y_, &common_);
+    cholmod_free_dense(&e_, &common_);
+    cholmod_finish(&common_);
+  }
+  CholmodInverse(const CholmodInverse&) = delete;
+  CholmodInverse& operator=(const CholmodInverse&) = delete;
+
+  // Returns false when the factorization broke down (LLᵀ: A not positive
+  // definite; LDLᵀ: a zero pivot).
   bool factorize(const SparseMatrix& A) {
-    llt_.setMode(Eigen::CholmodSupernodalLLt);
-    llt_.compute(A);
-    return llt_.info() == Eigen::Success;
+    lower_ = A.triangularView<Eigen::Lower>();
+    lower_.makeCompressed();
+    n_ = static_cast<int>(A.rows());
+    cholmod_sparse view{};
+    view.nrow = view.ncol = n_;
+    view.nzmax = lower_.nonZeros();
+    view.p = lower_.outerIndexPtr();
+    view.i = lower_.innerIndexPtr();
+    view.x = lower_.valuePtr();
+    view.stype = -1;  // symmetric, lower triangle stored
+    view.itype = CHOLMOD_INT;
+    view.xtype = CHOLMOD_REAL;
+    view.dtype = CHOLMOD_DOUBLE;
+    view.sorted = 1;
+    view.packed = 1;
+    common_.supernodal = supernodal_llt_ ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+    common_.final_ll = supernodal_llt_;
+    common_.quick_return_if_not_posdef = supernodal_llt_;
+    factor_ = cholmod_analyze(&view, &common_);
+    if (!factor_) throw NumericalError("CHOLMOD analysis failed (status " + std::to_string(common_.status) + ")");
+    cholmod_factorize(&view, factor_, &common_);
+    if (common_.status < CHOLMOD_OK) throw NumericalError("CHOLMOD factorization failed (status " + std::to_string(common_.status) + ")");
+    if (factor_->minor != factor_->n) return false;
+    if (!supernodal_llt_) {
+      // Simplicial LDLᵀ keeps D(j) as the first entry of column j.
+      const auto* p = static_cast<const int*>(factor_->p);
+      const auto* x = static_cast<const double*>(factor_->x);
+      for (int j = 0; j < n_; ++j) {
+        const double d = x[p[j]];
+        if (d == 0 || !std::isfinite(d)) return false;
+        negative_pivots_ += d < 0;
+      }
+    }
+    return true;
   }
   void solve(const double* b, double* x) const override {
-    Eigen::Map<Eigen::VectorXd>(x, llt_.rows()) = llt_.solve(Eigen::Map<const Eigen::VectorXd>(b, llt_.rows()));
+    cholmod_dense rhs{};
+    rhs.nrow = rhs.d = rhs.nzmax = n_;
+    rhs.ncol = 1;
+    rhs.x = const_cast<double*>(b);
+    rhs.xtype = CHOLMOD_REAL;
+    rhs.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, factor_, &rhs, nullptr, &x_, nullptr, &y_, &e_, &common_))
+      throw NumericalError("CHOLMOD solve failed (status " + std::to_string(common_.status) + ")");
+    std::copy_n(static_cast<const double*>(x_->x), n_, x);
   }
-  std::string name() const override { return "cholmod-supernodal-llt"; }
+  std::string name() const override { return supernodal_llt_ ? "cholmod-supernodal-llt" : "cholmod-simplicial-ldlt"; }
+  // Sylvester's law of inertia: the number of eigenvalues below σ (LDLᵀ only).
+  int negative_pivots() const { return negative_pivots_; }
 
  private:
-  Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> llt_;
+  bool supernodal_llt_;
+  SparseMatrix lower_;
+  int n_ = 0;
+  int negative_pivots_ = 0;
+  mutable cholmod_common common_;
+  cholmod_factor* factor_ = nullptr;
+  mutable cholmod_dense* x_ = nullptr;  // solve workspaces, reused by cholmod_solve2
+  mutable cholmod_dense* y_ = nullptr;
+  mutable cholmod_dense* e_ = nullptr;
 };
 
+// UMFPACK, called directly for the same reason (umfpack_di_wsolve takes the workspace).
 class LuInverse : public ShiftedInverse {
  public:
-  // Returns false when A is singular (or UMFPACK failed otherwise).
+  ~LuInverse() override {
+    if (numeric_) umfpack_di_free_numeric(&numeric_);
+  }
+  LuInverse() = default;
+  LuInverse(const LuInverse&) = delete;
+  LuInverse& operator=(const LuInverse&) = delete;
+
+  // Returns false when A is singular; throws on other UMFPACK failures.
   bool factorize(SparseMatrix A) {
-    matrix_ = std::move(A);  // UMFPACK's iterative refinement reads A during every solve
-    lu_.compute(matrix_);
-    return lu_.info() == Eigen::Success;
+    matrix_ = std::move(A);
+    matrix_.makeCompressed();
+    const int n = static_cast<int>(matrix_.rows());
+    umfpack_di_defaults(control_);
+    // No iterative refinement: it doubles the cost of each solve, and the
+    // Lanczos iteration tolerates the backward error of the LU solve (the
+    // residuals reported are computed afresh from L and M).
+    control_[UMFPACK_IRSTEP] = 0;
+    control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    double info[UMFPACK_INFO];
+    void* symbolic = nullptr;
+    status_ = umfpack_di_symbolic(n, n, matrix_.outerIndexPtr(), matrix_.innerIndexPtr(), matrix_.valuePtr(),
+                                  &symbolic, control_, info);
+    if (status_ != UMFPACK_OK) throw NumericalError("UMFPACK analysis failed (status " + std::to_string(status_) + ")");
+    status_ = umfpack_di_numeric(matrix_.outerIndexPtr(), matrix_.innerIndexPtr(), matrix_.valuePtr(), symbolic,
+                                 &numeric_, control_, info);
+    umfpack_di_free_symbolic(&symbolic);
+    if (status_ == UMFPACK_WARNING_singular_matrix) return false;
+    if (status_ != UMFPACK_OK) throw NumericalError("UMFPACK factorization failed (status " + std::to_string(status_) + ")");
+    int_work_.resize(n);
+    work_.resize(n);
+    return true;
   }
   void solve(const double* b, double* x) const override {
-    Eigen::Map<Eigen::VectorXd>(x, lu_.rows()) = lu_.solve(Eigen::Map<const Eigen::VectorXd>(b, lu_.rows()));
+    double info[UMFPACK_INFO];
+    const int status = umfpack_di_wsolve(UMFPACK_A, matrix_.outerIndexPtr(), matrix_.innerIndexPtr(),
+                                         matrix_.valuePtr(), x, b, numeric_, control_, info, int_work_.data(),
+                                         work_.data());
+    if (status != UMFPACK_OK) throw NumericalError("UMFPACK solve failed (status " + std::to_string(status) + ")");
   }
   std::string name() const override { return "umfpack-lu"; }
-  int status() const { return lu_.umfpackFactorizeReturncode(); }
+  int status() const { return status_; }
 
  private:
   SparseMatrix matrix_;
-  Eigen::UmfPackLU<SparseMatrix> lu_;
+  double control_[UMFPACK_CONTROL];
+  void* numeric_ = nullptr;
+  int status_ = 0;
+  mutable std::vector<int> int_work_;
+  mutable std::vector<double> work_;  // n doubles suffice without iterative refinement
 };
 
 // A fixed, well-spread start vector: deterministic runs, and (unlike the
@@ -104,8 +209,31 @@ std::string arpack_message(int info) {
   }
 }
 
-std::unique_ptr<ShiftedInverse> factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma,
-                                          Factorization choice, bool below_spectrum) {
+// Normwise backward error of one solve, ‖Ax − b‖∞ / (‖A‖∞‖x‖∞ + ‖b‖∞): LDLᵀ
+// without pivoting can be unstable on an indefinite matrix, and this is
+// how we find out.
+double backward_error(const SparseMatrix& A, const ShiftedInverse& inverse) {
+  const std::vector<double> b = start_vector(static_cast<int>(A.rows()));
+  Eigen::VectorXd x(A.rows());
+  inverse.solve(b.data(), x.data());
+  const Eigen::Map<const Eigen::VectorXd> bv(b.data(), A.rows());
+  double norm_a = 0;
+  Eigen::VectorXd row_sums = Eigen::VectorXd::Zero(A.rows());
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) row_sums(it.row()) += std::abs(it.value());
+  norm_a = row_sums.maxCoeff();
+  return (A * x - bv).lpNorm<Eigen::Infinity>() / (norm_a * x.lpNorm<Eigen::Infinity>() + bv.lpNorm<Eigen::Infinity>());
+}
+
+constexpr double kMaxBackwardError = 1e-10;
+
+struct Factorized {
+  std::unique_ptr<ShiftedInverse> inverse;
+  int eigenvalues_below_shift = -1;  // unknown
+};
+
+Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma, Factorization choice,
+                     bool smallest) {
   SparseMatrix A;
   if (M) {
     A = L - sigma * *M;
@@ -116,21 +244,165 @@ std::unique_ptr<ShiftedInverse> factorize(const SparseMatrix& L, const SparseMat
   }
   A.makeCompressed();
   const std::string shifted = "L - sigma*" + std::string(M ? "M" : "I") + " (sigma = " + format_number(sigma) + ")";
+  const std::string not_psd = " so L is not positive semi-definite and has no well-defined smallest eigenvalues; "
+                              "give --sigma to ask for the eigenvalues nearest a value";
 
-  if (choice == Factorization::Cholesky || (choice == Factorization::Auto && below_spectrum)) {
-    auto llt = std::make_unique<CholeskyInverse>();
-    if (llt->factorize(A)) return llt;
-    if (choice == Factorization::Cholesky || !below_spectrum)
-      throw NumericalError("CHOLMOD: " + shifted + " is not positive definite");
-    throw NumericalError("CHOLMOD: " + shifted +
-                         " is not positive definite, so L is not positive semi-definite and has no "
-                         "well-defined smallest eigenvalues; give --sigma to ask for the eigenvalues nearest a value");
+  if (choice == Factorization::Cholesky) {
+    auto llt = std::make_unique<CholmodInverse>(true);
+    if (!llt->factorize(A))
+      throw NumericalError("CHOLMOD: " + shifted + " is not positive definite" + (smallest ? "," + not_psd : ""));
+    return {std::move(llt), 0};
+  }
+  if (choice == Factorization::Auto || choice == Factorization::Ldlt) {
+    auto ldlt = std::make_unique<CholmodInverse>(false);
+    const bool factored = ldlt->factorize(A);
+    if (factored && smallest && ldlt->negative_pivots() > 0)
+      throw NumericalError("CHOLMOD: " + shifted + " has " + std::to_string(ldlt->negative_pivots()) +
+                           " negative pivots," + not_psd);
+    double error = factored ? backward_error(A, *ldlt) : 1.0;
+    if (factored && error <= kMaxBackwardError) {
+      const int below = ldlt->negative_pivots();
+      return {std::move(ldlt), below};
+    }
+    if (choice == Factorization::Ldlt)
+      throw NumericalError("CHOLMOD: the LDL^T factorization of " + shifted +
+                           (factored ? " is unstable (backward error " + format_number(error) + ")" : " hit a zero pivot") +
+                           "; use the LU factorization");
+    log::info("LDL^T factorization of " + shifted + (factored ? " is unstable" : " hit a zero pivot") +
+              "; using UMFPACK LU");
   }
   auto lu = std::make_unique<LuInverse>();
   if (!lu->factorize(std::move(A)))
     throw NumericalError("UMFPACK: " + shifted + " is singular (status " + std::to_string(lu->status()) +
                          "); sigma is an eigenvalue, move it slightly");
-  return lu;
+  return {std::move(lu), -1};
+}
+
+struct LanczosRun {
+  Eigen::VectorXd values;  // as dseupd returns them
+  Eigen::MatrixXd vectors;
+  int iterations = 0, converged = 0, operator_applications = 0;
+};
+
+// ARPACK reverse communication (dsaupd, mode 3: OP = (L − σM)⁻¹M, B = M, or
+// OP = (L − σI)⁻¹ for the standard problem). ipntr holds 1-based Fortran
+// offsets into workd.
+LanczosRun run_lanczos(const ShiftedInverse& inverse, const SparseMatrix* M, int n, int k, int ncv, double tolerance,
+                       int max_iterations, double shift, log::Progress& progress) {
+  const char* bmat = M ? "G" : "I";
+  const char* which = "LM";  // largest |ν| with ν = 1/(λ − σ): the λ nearest σ
+  std::vector<double> resid = start_vector(n);
+  std::vector<double> basis(static_cast<std::size_t>(n) * ncv);
+  std::vector<double> workd(3 * static_cast<std::size_t>(n));
+  const int lworkl = ncv * (ncv + 8);
+  std::vector<double> workl(lworkl);
+  std::vector<double> mass_times_x(M ? n : 0);
+  a_int iparam[11] = {};
+  a_int ipntr[11] = {};
+  iparam[0] = 1;  // exact shifts
+  iparam[2] = max_iterations;
+  iparam[3] = 1;  // block size
+  iparam[6] = 3;  // shift-invert
+  a_int ido = 0;
+  a_int info = 1;  // resid holds the start vector
+  int solves = 0;
+  for (;;) {
+    dsaupd_c(&ido, bmat, n, which, k, tolerance, resid.data(), ncv, basis.data(), n, iparam, ipntr, workd.data(),
+             workl.data(), lworkl, &info);
+    if (ido == 99) break;
+    const double* x = &workd[ipntr[0] - 1];
+    double* y = &workd[ipntr[1] - 1];
+    if (ido == -1 || ido == 1) {
+      if (!M) {
+        inverse.solve(x, y);
+      } else if (ido == 1) {
+        inverse.solve(&workd[ipntr[2] - 1], y);  // B·x is already at ipntr(3)
+      } else {
+        Eigen::Map<Eigen::VectorXd>(mass_times_x.data(), n) = *M * Eigen::Map<const Eigen::VectorXd>(x, n);
+        inverse.solve(mass_times_x.data(), y);
+      }
+      ++solves;
+      progress.update(std::to_string(solves) + " solves");
+    } else if (ido == 2) {
+      Eigen::Map<Eigen::VectorXd>(y, n) = *M * Eigen::Map<const Eigen::VectorXd>(x, n);
+    } else {
+      throw NumericalError("ARPACK dsaupd asked for an unsupported operation (ido = " + std::to_string(ido) + ")");
+    }
+  }
+  LanczosRun run;
+  run.iterations = iparam[2];
+  run.converged = iparam[4];
+  run.operator_applications = iparam[8];
+  if (info < 0 || info == 3 || (info == 1 && iparam[4] < k))
+    throw NumericalError("ARPACK dsaupd failed (info = " + std::to_string(info) + "): " + arpack_message(info) +
+                         "; " + std::to_string(iparam[4]) + " of " + std::to_string(k) + " eigenpairs converged after " +
+                         std::to_string(iparam[2]) + " restarts");
+
+  std::vector<a_int> select(ncv);
+  run.values.resize(k);
+  run.vectors.resize(n, k);
+  a_int eupd_info = 0;
+  dseupd_c(1, "A", select.data(), run.values.data(), run.vectors.data(), n, shift, bmat, n, which, k, tolerance,
+           resid.data(), ncv, basis.data(), n, iparam, ipntr, workd.data(), workl.data(), lworkl, &eupd_info);
+  if (eupd_info != 0)
+    throw NumericalError("ARPACK dseupd failed (info = " + std::to_string(eupd_info) + "): " +
+                         arpack_message(eupd_info));
+  if (iparam[4] < k)
+    throw NumericalError("ARPACK: only " + std::to_string(iparam[4]) + " of " + std::to_string(k) +
+                         " Ritz values converged");
+  return run;
+}
+
+// Number of eigenvalues below τ by Sylvester's law of inertia (negative
+// pivots of the LDLᵀ of L − τM); -1 when that factorization is not reliable.
+int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau) {
+  SparseMatrix A;
+  if (M) {
+    A = L - tau * *M;
+  } else {
+    SparseMatrix identity(L.rows(), L.cols());
+    identity.setIdentity();
+    A = L - tau * identity;
+  }
+  A.makeCompressed();
+  CholmodInverse ldlt(false);
+  if (!ldlt.factorize(A) || backward_error(A, ldlt) > kMaxBackwardError) return -1;
+  return ldlt.negative_pivots();
+}
+
+// Lanczos finds one vector per eigenspace in exact arithmetic; the copies of
+// a repeated eigenvalue (symmetric shapes) appear only through rounding, so
+// ARPACK can converge while missing some. Inertia counts catch that: between
+// probes just inside the first and last eigenvalue clusters found (whose
+// other copies may legitimately lie beyond k), the number of eigenvalues must
+// equal the number found. Returns how many are missing (0 when the counts
+// agree or cannot be taken).
+int missing_eigenvalues(const SparseMatrix& L, const SparseMatrix* M, const std::vector<double>& sorted,
+                        std::optional<double> sigma, int below_shift, double shift) {
+  const int k = static_cast<int>(sorted.size());
+  const double scale = std::max(std::abs(sorted.front()), std::abs(sorted.back()));
+  const double cluster = 1e-8 * scale;  // eigenvalues closer than this are one cluster
+  int first_end = 0;                    // one past the first cluster
+  while (first_end < k && sorted[first_end] - sorted.front() <= cluster) ++first_end;
+  int last_start = k;                   // start of the last cluster
+  while (last_start > 0 && sorted.back() - sorted[last_start - 1] <= cluster) --last_start;
+  if (last_start < first_end) return 0;  // one cluster: nothing to count
+  const double margin = 1e-6 * scale;
+  const double hi = sorted[last_start] - std::min(margin, 0.5 * (sorted[last_start] - sorted[last_start - 1]));
+  int found = last_start;
+  int below_lo = 0;
+  if (sigma) {
+    // The inertia at σ is known when the main factorization was LDLᵀ.
+    const double lo = sorted[first_end - 1] + std::min(margin, 0.5 * (sorted[first_end] - sorted[first_end - 1]));
+    below_lo = eigenvalues_below(L, M, lo);
+    found = last_start - first_end;
+    if (below_lo < 0) return 0;
+  } else if (below_shift != 0 && !(shift < sorted.front())) {
+    return 0;
+  }
+  const int below_hi = eigenvalues_below(L, M, hi);
+  if (below_hi < 0) return 0;
+  return std::max(0, below_hi - below_lo - found);
 }
 
 }  // namespace
@@ -152,7 +424,7 @@ EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const 
   const int k = options.k;
   if (k < 1 || k >= n)
     throw UsageError("k = " + std::to_string(k) + " must be in [1, n - 1] = [1, " + std::to_string(n - 1) + "]");
-  const int ncv = options.ncv > 0 ? options.ncv : std::min(n, std::max(2 * k + 1, 20));
+  int ncv = options.ncv > 0 ? options.ncv : std::min(n, std::max(2 * k + 1, 20));
   if (ncv <= k || ncv > n)
     throw UsageError("ncv = " + std::to_string(ncv) + " must be in [k + 1, n] = [" + std::to_string(k + 1) + ", " +
                      std::to_string(n) + "]");
@@ -160,96 +432,56 @@ EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const 
   if (!(options.tolerance >= 0)) throw UsageError("tolerance must be non-negative");
 
   EigsResult result;
-  result.ncv = ncv;
   result.shift = options.sigma ? *options.sigma : smallest_shift(L, M);
-  // A PSD L has its spectrum in [0, ∞): a negative shift is below it.
-  const bool below_spectrum = result.shift < 0;
 
   log::Progress progress("eigensolver");
   auto start = Clock::now();
   progress.update("factorizing " + std::to_string(n) + " x " + std::to_string(n));
-  const auto inverse = factorize(L, M, result.shift, options.factorization, below_spectrum);
-  result.factorization = inverse->name();
+  const Factorized factorized = factorize(L, M, result.shift, options.factorization, !options.sigma);
+  const ShiftedInverse& inverse = *factorized.inverse;
+  result.factorization = inverse.name();
+  result.eigenvalues_below_shift = factorized.eigenvalues_below_shift;
   result.factorization_seconds = seconds_since(start);
 
-  // ARPACK reverse communication (dsaupd, mode 3). Indices in ipntr are
-  // 1-based Fortran offsets into workd.
   start = Clock::now();
-  const char* bmat = M ? "G" : "I";
-  const char* which = "LM";  // largest |ν| with ν = 1/(λ − σ): the λ nearest σ
-  std::vector<double> resid = start_vector(n);
-  std::vector<double> basis(static_cast<std::size_t>(n) * ncv);
-  std::vector<double> workd(3 * static_cast<std::size_t>(n));
-  const int lworkl = ncv * (ncv + 8);
-  std::vector<double> workl(lworkl);
-  std::vector<double> mass_times_x(M ? n : 0);
-  a_int iparam[11] = {};
-  a_int ipntr[11] = {};
-  iparam[0] = 1;  // exact shifts
-  iparam[2] = options.max_iterations;
-  iparam[3] = 1;  // block size
-  iparam[6] = 3;  // shift-invert
-  a_int ido = 0;
-  a_int info = 1;  // resid holds the start vector
-  int solves = 0;
-  for (;;) {
-    dsaupd_c(&ido, bmat, n, which, k, options.tolerance, resid.data(), ncv, basis.data(), n, iparam, ipntr,
-             workd.data(), workl.data(), lworkl, &info);
-    if (ido == 99) break;
-    const double* x = &workd[ipntr[0] - 1];
-    double* y = &workd[ipntr[1] - 1];
-    if (ido == -1 || ido == 1) {
-      if (!M) {
-        inverse->solve(x, y);
-      } else if (ido == 1) {
-        inverse->solve(&workd[ipntr[2] - 1], y);  // B·x is already at ipntr(3)
-      } else {
-        Eigen::Map<Eigen::VectorXd>(mass_times_x.data(), n) = *M * Eigen::Map<const Eigen::VectorXd>(x, n);
-        inverse->solve(mass_times_x.data(), y);
-      }
-      ++solves;
-      progress.update(std::to_string(solves) + " solves, restart " + std::to_string(iparam[2]));
-    } else if (ido == 2) {
-      Eigen::Map<Eigen::VectorXd>(y, n) = *M * Eigen::Map<const Eigen::VectorXd>(x, n);
-    } else {
-      throw NumericalError("ARPACK dsaupd asked for an unsupported operation (ido = " + std::to_string(ido) + ")");
-    }
+  double tolerance = options.tolerance;
+  LanczosRun run;
+  std::vector<int> order(k);
+  for (int attempt = 0;; ++attempt) {
+    run = run_lanczos(inverse, M, n, k, ncv, tolerance, options.max_iterations, result.shift, progress);
+    result.iterations += run.iterations;
+    result.operator_applications += run.operator_applications;
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return run.values(a) < run.values(b); });
+    if (!options.verify_count) break;
+    std::vector<double> sorted(k);
+    for (int i = 0; i < k; ++i) sorted[i] = run.values(order[i]);
+    const int missing = missing_eigenvalues(L, M, sorted, options.sigma, factorized.eigenvalues_below_shift, result.shift);
+    if (missing == 0) break;
+    if (attempt == 1)
+      throw NumericalError("ARPACK missed " + std::to_string(missing) +
+                           " eigenvalue(s) inside the range it returned (Sylvester inertia count), even at machine "
+                           "precision with ncv = " + std::to_string(ncv) + "; try a larger --ncv");
+    // Copies of repeated eigenvalues emerge from rounding: iterate to machine
+    // precision with a larger basis.
+    log::info("ARPACK missed " + std::to_string(missing) +
+              " repeated eigenvalue(s); solving again at machine precision with a larger basis");
+    tolerance = 0;
+    ncv = std::min(n, std::max(2 * ncv, k + 40));
   }
-  result.iterations = iparam[2];
-  result.converged = iparam[4];
-  result.operator_applications = iparam[8];
-  if (info < 0 || info == 3 || (info == 1 && iparam[4] < k))
-    throw NumericalError("ARPACK dsaupd failed (info = " + std::to_string(info) + "): " + arpack_message(info) +
-                         "; " + std::to_string(iparam[4]) + " of " + std::to_string(k) + " eigenpairs converged after " +
-                         std::to_string(iparam[2]) + " restarts");
-
-  std::vector<a_int> select(ncv);
-  std::vector<double> values(k);
-  Eigen::MatrixXd vectors(n, k);
-  a_int eupd_info = 0;
-  dseupd_c(1, "A", select.data(), values.data(), vectors.data(), n, result.shift, bmat, n, which, k,
-           options.tolerance, resid.data(), ncv, basis.data(), n, iparam, ipntr, workd.data(), workl.data(), lworkl,
-           &eupd_info);
-  if (eupd_info != 0)
-    throw NumericalError("ARPACK dseupd failed (info = " + std::to_string(eupd_info) + "): " +
-                         arpack_message(eupd_info));
-  if (iparam[4] < k)
-    throw NumericalError("ARPACK: only " + std::to_string(iparam[4]) + " of " + std::to_string(k) +
-                         " Ritz values converged");
+  result.ncv = ncv;
+  result.converged = run.converged;
   result.iteration_seconds = seconds_since(start);
 
-  std::vector<int> order(k);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
   result.eigenvalues.resize(k);
   result.vectors.resize(n, k);
   result.residuals.resize(k);
   for (int i = 0; i < k; ++i) {
-    Eigen::VectorXd e = vectors.col(order[i]);
+    Eigen::VectorXd e = run.vectors.col(order[i]);
     Eigen::Index largest = 0;
     e.cwiseAbs().maxCoeff(&largest);
     if (e(largest) < 0) e = -e;  // the sign is arbitrary; fix it for reproducible files
-    const double lambda = values[order[i]];
+    const double lambda = run.values(order[i]);
     const Eigen::VectorXd r = M ? Eigen::VectorXd(L * e - lambda * (*M * e)) : Eigen::VectorXd(L * e - lambda * e);
     result.eigenvalues(i) = lambda;
     result.residuals(i) = r.norm() / e.norm();

@@ -13,9 +13,11 @@ namespace ssq::spectral {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 enum class Factorization {
-  Auto,      // Cholesky when L − σM is positive definite (σ below the spectrum), else LU
+  Auto,      // Ldlt, falling back to LU when its backward error exceeds 1e-10 or it hits a zero pivot
+  Ldlt,      // CHOLMOD simplicial LDLᵀ without pivoting: fastest here (reference BLAS), gives the
+             // inertia of L − σM, but may be unstable for an interior σ
   Cholesky,  // CHOLMOD supernodal LLᵀ; needs L − σM positive definite
-  LU,        // UMFPACK; any non-singular L − σM (an interior σ)
+  LU,        // UMFPACK with partial pivoting; any non-singular L − σM
 };
 
 struct EigsOptions {
@@ -25,6 +27,11 @@ struct EigsOptions {
   double tolerance = 1e-10;     // ARPACK's relative accuracy of the Ritz values; 0 = machine precision
   int ncv = 0;                  // Lanczos basis size; 0 = min(n, max(2k + 1, 20))
   Factorization factorization = Factorization::Auto;
+  // Count the eigenvalues inside the returned range by Sylvester's law of
+  // inertia (one or two extra LDLᵀ factorizations) and solve again at
+  // machine precision with a larger basis when ARPACK missed copies of a
+  // repeated eigenvalue, which Lanczos finds only through rounding.
+  bool verify_count = true;
 };
 
 struct EigsResult {
@@ -33,9 +40,10 @@ struct EigsResult {
                                 // (orthonormal for the standard problem); largest |entry| positive
   Eigen::VectorXd residuals;    // ‖L e − λ M e‖₂ / ‖e‖₂ per pair (M = I for the standard problem)
   double shift = 0;             // the σ that was factorized
-  std::string factorization;    // "cholmod-supernodal-llt" or "umfpack-lu"
-  int ncv = 0;
-  int iterations = 0;             // ARPACK restarts taken
+  std::string factorization;    // "cholmod-simplicial-ldlt", "cholmod-supernodal-llt" or "umfpack-lu"
+  int eigenvalues_below_shift = -1;  // inertia of L − σM from LDLᵀ (Sylvester); -1 when not known
+  int ncv = 0;                    // of the final run
+  int iterations = 0;             // ARPACK restarts taken (over all runs)
   int operator_applications = 0;  // solves with L − σM
   int converged = 0;              // Ritz values that met the tolerance (≥ k)
   double factorization_seconds = 0;
@@ -54,7 +62,8 @@ double smallest_shift(const SparseMatrix& L, const SparseMatrix* M);
 //      positive definite when given, 0 < k < n.
 // \throw UsageError for k or ncv out of range, InputError for matrices of the
 //        wrong shape, NumericalError (with ARPACK's info code) when the
-//        factorization fails or fewer than k Ritz values converge.
+//        factorization fails or fewer than k Ritz values converge, and, for
+//        the smallest, when L − σM is not positive definite (L not PSD).
 EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const EigsOptions& options);
 
 }  // namespace ssq::spectral
