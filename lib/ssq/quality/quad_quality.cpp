@@ -1,0 +1,326 @@
+#include "ssq/quality/quad_quality.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/quality/soup_fingerprint.h"
+#include "ssq/quality/surface_samples.h"
+#include "ssq/quality/triangle_bvh.h"
+#include "ssq/util/log.h"
+
+namespace ssq::quality {
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr int kAngleBins = 36;  // 5° each
+
+// Runs body(i) for i in [0, n) on `threads` threads. Each i writes only its
+// own result slot, so the outcome does not depend on the scheduling.
+template <class Body>
+void parallel_for(long n, int threads, const Body& body) {
+  constexpr long kChunk = 2048;
+  std::atomic<long> next{0};
+  auto worker = [&] {
+    for (long begin = next.fetch_add(kChunk); begin < n; begin = next.fetch_add(kChunk))
+      for (long i = begin; i < std::min(n, begin + kChunk); ++i) body(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads && t * kChunk < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hardware = std::thread::hardware_concurrency();
+  return static_cast<int>(std::clamp(hardware, 1u, 8u));
+}
+
+struct Moments {
+  long count = 0;
+  double sum = 0, sum_squares = 0, min = 0, max = 0;
+  void add(double x) {
+    if (count == 0) min = max = x;
+    min = std::min(min, x);
+    max = std::max(max, x);
+    sum += x;
+    sum_squares += x * x;
+    ++count;
+  }
+  double mean() const { return count ? sum / count : 0.0; }
+  double sigma() const {
+    if (count == 0) return 0.0;
+    const double m = mean();
+    return std::sqrt(std::max(0.0, sum_squares / count - m * m));
+  }
+};
+
+Eigen::Vector3d row(const mesh::Vertices& V, int v) { return V.row(v).transpose(); }
+
+// Angle-weighted vertex normals (Thürmer and Wüthrich 1998), unit length.
+std::vector<Eigen::Vector3d> vertex_normals(const mesh::TriMesh& mesh) {
+  std::vector<Eigen::Vector3d> normals(mesh.num_vertices(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector3d n = mesh.face_normal(f);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d p = mesh.position(mesh.F()(f, k));
+      const Eigen::Vector3d e1 = mesh.position(mesh.F()(f, (k + 1) % 3)) - p;
+      const Eigen::Vector3d e2 = mesh.position(mesh.F()(f, (k + 2) % 3)) - p;
+      normals[mesh.F()(f, k)] += std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * n;
+    }
+  }
+  for (auto& n : normals)
+    if (n.norm() > 0) n.normalize();
+  return normals;
+}
+
+Eigen::Vector3d unit_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double length = n.norm();
+  return length > 0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+}
+
+// Reduces per-sample squared distances to one direction's figures.
+OneSidedDistance summarise(const std::vector<double>& vertex_d2, const std::vector<double>& face_d2) {
+  OneSidedDistance d;
+  d.vertex_samples = static_cast<long>(vertex_d2.size());
+  d.face_samples = static_cast<long>(face_d2.size());
+  double largest = 0, sum = 0, sum_squares = 0;
+  for (double x : vertex_d2) largest = std::max(largest, x);
+  for (double x : face_d2) {
+    largest = std::max(largest, x);
+    sum += std::sqrt(x);
+    sum_squares += x;
+  }
+  d.max = std::sqrt(largest);
+  if (!face_d2.empty()) {
+    d.mean = sum / static_cast<double>(face_d2.size());
+    d.rms = std::sqrt(sum_squares / static_cast<double>(face_d2.size()));
+  }
+  return d;
+}
+
+double efficiency(double error, int vertices) {
+  if (!(error > 0) || vertices <= 1) return std::nan("");
+  return -std::log(error) / std::log(static_cast<double>(vertices));
+}
+
+}  // namespace
+
+bool QualityReport::valid() const { return failures().empty(); }
+
+std::vector<std::string> QualityReport::failures() const {
+  std::vector<std::string> out;
+  auto count = [](long n, const std::string& what) { return std::to_string(n) + " " + what; };
+  if (!checks.all_quads) out.push_back(count(quad.faces - quad.quads, "faces are not quads"));
+  if (!checks.watertight) {
+    out.push_back(input.boundary_loops == 0 ? count(quad.boundary_edges, "boundary edges")
+                                            : count(quad.boundary_loops, "boundary loops where the input has " +
+                                                                             std::to_string(input.boundary_loops)));
+  }
+  if (!checks.manifold)
+    out.push_back(count(quad.nonmanifold_edges, "non-manifold edges") + ", " +
+                  count(quad.nonmanifold_vertices, "non-manifold vertices"));
+  if (!checks.oriented) out.push_back(count(quad.inconsistent_edges, "inconsistently oriented edges"));
+  if (!checks.topology_preserved)
+    out.push_back("topology changed (χ " + std::to_string(quad.euler_characteristic) + " vs " +
+                  std::to_string(input.euler_characteristic) + ", components " + std::to_string(quad.components) +
+                  " vs " + std::to_string(input.components) + ", boundary loops " +
+                  std::to_string(quad.boundary_loops) + " vs " + std::to_string(input.boundary_loops) + ")");
+  if (!checks.flip_free)
+    out.push_back(count(flipped_faces, "flipped faces") + ", " + count(inverted_corners, "inverted corners"));
+  return out;
+}
+
+Triangulation split_faces(const mesh::PolygonSoup& soup) {
+  Triangulation t;
+  t.triangles.reserve(2 * soup.faces.size());
+  t.face_of_triangle.reserve(2 * soup.faces.size());
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    auto emit = [&](int a, int b, int c) {
+      t.triangles.push_back({face[a], face[b], face[c]});
+      t.face_of_triangle.push_back(static_cast<int>(f));
+    };
+    if (face.size() == 4) {
+      const double d02 = (row(soup.V, face[0]) - row(soup.V, face[2])).squaredNorm();
+      const double d13 = (row(soup.V, face[1]) - row(soup.V, face[3])).squaredNorm();
+      if (d02 <= d13) {
+        emit(0, 1, 2);
+        emit(0, 2, 3);
+      } else {
+        emit(1, 2, 3);
+        emit(1, 3, 0);
+      }
+    } else {
+      for (std::size_t k = 1; k + 1 < face.size(); ++k) emit(0, static_cast<int>(k), static_cast<int>(k + 1));
+    }
+  }
+  return t;
+}
+
+QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSoup& quad,
+                              const QualityOptions& options) {
+  QualityReport r;
+  const int threads = resolve_threads(options.threads);
+  log::Progress progress("quality");
+
+  InputSummary& in = r.input;
+  in.fingerprint = mesh::fingerprint(input);
+  in.vertices = input.num_vertices();
+  in.faces = input.num_faces();
+  in.edges = input.num_edges();
+  in.boundary_edges = input.num_boundary_edges();
+  in.boundary_loops = static_cast<int>(input.boundary_loops().size());
+  in.components = input.num_components();
+  in.euler_characteristic = input.euler_characteristic();
+  in.genus = input.genus();
+  in.bbox_diagonal = input.bounding_box_diagonal();
+  in.area = input.surface_area();
+
+  r.quad_fingerprint = soup_fingerprint(quad);
+  r.quad = analyse_topology(quad);
+  const PolygonTopology& topo = r.quad;
+  const mesh::Vertices& Q = quad.V;
+
+  // ---- valences
+  for (std::size_t v = 0; v < topo.valence.size(); ++v) {
+    if (!topo.referenced[v]) continue;
+    const int valence = topo.valence[v];
+    r.max_valence = std::max(r.max_valence, valence);
+    if (topo.on_boundary[v]) ++r.boundary_vertices;
+    if (valence != (topo.on_boundary[v] ? 3 : 4)) ++r.extraordinary_vertices;
+  }
+  r.valence_histogram.assign(r.max_valence + 1, 0);
+  for (std::size_t v = 0; v < topo.valence.size(); ++v)
+    if (topo.referenced[v]) ++r.valence_histogram[topo.valence[v]];
+
+  // ---- edge lengths
+  Moments edges;
+  for (const auto& e : topo.edge_list) edges.add((row(Q, e[0]) - row(Q, e[1])).norm());
+  r.edge_mean = edges.mean();
+  r.edge_sigma = edges.sigma();
+  r.edge_min = edges.min;
+  r.edge_max = edges.max;
+
+  // ---- closest points of the quad's vertices and face centroids on the input
+  std::vector<Triangle> input_triangles(input.num_faces());
+  for (int f = 0; f < input.num_faces(); ++f) input_triangles[f] = {input.F()(f, 0), input.F()(f, 1), input.F()(f, 2)};
+  const TriangleBvh input_bvh(input.V(), input_triangles);
+  const std::vector<Eigen::Vector3d> input_vertex_normals = vertex_normals(input);
+  auto input_normal_at = [&](const ClosestPoint& c) -> Eigen::Vector3d {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) n += c.barycentric[k] * input_vertex_normals[input.F()(c.triangle, k)];
+    const double length = n.norm();
+    return length > 1e-12 ? Eigen::Vector3d(n / length) : input.face_normal(c.triangle);
+  };
+
+  std::vector<int> quad_vertices;
+  for (std::size_t v = 0; v < topo.referenced.size(); ++v)
+    if (topo.referenced[v]) quad_vertices.push_back(static_cast<int>(v));
+  std::vector<ClosestPoint> vertex_on_input(Q.rows());
+  parallel_for(static_cast<long>(quad_vertices.size()), threads, [&](long i) {
+    const int v = quad_vertices[i];
+    vertex_on_input[v] = input_bvh.closest_point(row(Q, v));
+  });
+  std::vector<double> quad_vertex_d2(quad_vertices.size());
+  for (std::size_t i = 0; i < quad_vertices.size(); ++i)
+    quad_vertex_d2[i] = vertex_on_input[quad_vertices[i]].squared_distance;
+
+  std::vector<char> face_flipped(quad.faces.size(), 0);
+  parallel_for(static_cast<long>(quad.faces.size()), threads, [&](long f) {
+    const auto& face = quad.faces[f];
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      newell += row(Q, face[k]).cross(row(Q, face[(k + 1) % face.size()]));
+      centroid += row(Q, face[k]);
+    }
+    centroid /= static_cast<double>(face.size());
+    face_flipped[f] = newell.dot(input_normal_at(input_bvh.closest_point(centroid))) < 0;
+  });
+  for (char flipped : face_flipped) r.flipped_faces += flipped;
+
+  // ---- corner angles and scaled Jacobians of the quads
+  Moments angles, jacobians;
+  r.angle_histogram.assign(kAngleBins, 0);
+  for (const auto& face : quad.faces) {
+    if (face.size() != 4) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = row(Q, face[k]);
+      const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
+      const Eigen::Vector3d cross = e1.cross(e2);
+      const double angle = std::atan2(cross.norm(), e1.dot(e2)) * kDegrees;
+      angles.add(angle);
+      ++r.angle_histogram[std::min(kAngleBins - 1, static_cast<int>(angle / 5.0))];
+      const double lengths = e1.norm() * e2.norm();
+      const double jacobian = lengths > 0 ? cross.dot(input_normal_at(vertex_on_input[face[k]])) / lengths : 0.0;
+      jacobians.add(jacobian);
+      if (jacobian <= 0) ++r.inverted_corners;
+    }
+  }
+  r.angle_corners = angles.count;
+  r.angle_mean = angles.mean();
+  r.angle_sigma = angles.sigma();
+  r.angle_min = angles.min;
+  r.angle_max = angles.max;
+  r.jacobian_min = jacobians.min;
+  r.jacobian_mean = jacobians.mean();
+  progress.update("shape measured");
+
+  // ---- Metro-style distances, both ways, and the L2,1 normal error
+  const Triangulation split = split_faces(quad);
+  r.quad_area = total_area(Q, split.triangles);
+  const TriangleBvh quad_bvh(Q, split.triangles);
+  long samples = options.samples;
+  if (samples <= 0) {
+    const long larger = static_cast<long>(std::max(input_triangles.size(), split.triangles.size()));
+    samples = std::clamp(4 * larger, 200000L, 4000000L);
+  }
+
+  const std::vector<FaceSample> quad_samples = sample_triangles(Q, split.triangles, samples);
+  std::vector<double> quad_face_d2(quad_samples.size()), normal_error(quad_samples.size());
+  parallel_for(static_cast<long>(quad_samples.size()), threads, [&](long i) {
+    const FaceSample& s = quad_samples[i];
+    const ClosestPoint c = input_bvh.closest_point(s.point);
+    quad_face_d2[i] = c.squared_distance;
+    const Triangle& t = split.triangles[s.triangle];
+    const Eigen::Vector3d n_quad = unit_normal(row(Q, t[0]), row(Q, t[1]), row(Q, t[2]));
+    normal_error[i] = (n_quad - input.face_normal(c.triangle)).squaredNorm();
+  });
+  progress.update("quad → input done");
+
+  const std::vector<FaceSample> input_samples = sample_triangles(input.V(), input_triangles, samples);
+  std::vector<double> input_vertex_d2(input.num_vertices()), input_face_d2(input_samples.size());
+  parallel_for(input.num_vertices(), threads,
+               [&](long v) { input_vertex_d2[v] = quad_bvh.closest_point(input.position(static_cast<int>(v))).squared_distance; });
+  parallel_for(static_cast<long>(input_samples.size()), threads,
+               [&](long i) { input_face_d2[i] = quad_bvh.closest_point(input_samples[i].point).squared_distance; });
+
+  r.quad_to_input = summarise(quad_vertex_d2, quad_face_d2);
+  r.input_to_quad = summarise(input_vertex_d2, input_face_d2);
+  r.hausdorff = std::max(r.quad_to_input.max, r.input_to_quad.max);
+  r.rms = std::max(r.quad_to_input.rms, r.input_to_quad.rms);
+  double error_sum = 0;
+  for (double e : normal_error) error_sum += e;
+  r.normal_error = normal_error.empty() ? 0.0 : error_sum / static_cast<double>(normal_error.size());
+  const int m = topo.vertices;
+  r.l2_efficiency = efficiency(in.bbox_diagonal > 0 ? r.rms / in.bbox_diagonal : 0.0, m);
+  r.l21_efficiency = efficiency(r.normal_error, m);
+
+  // ---- checks
+  Checks& c = r.checks;
+  c.all_quads = topo.quads == topo.faces;
+  c.watertight = in.boundary_loops == 0 ? topo.boundary_edges == 0 : topo.boundary_loops == in.boundary_loops;
+  c.manifold = topo.manifold();
+  c.oriented = topo.oriented();
+  c.topology_preserved = topo.euler_characteristic == in.euler_characteristic && topo.components == in.components &&
+                         topo.boundary_loops == in.boundary_loops;
+  c.flip_free = r.flipped_faces == 0 && r.inverted_corners == 0;
+  progress.done();
+  return r;
+}
+
+}  // namespace ssq::quality
