@@ -1,0 +1,625 @@
+#include "ssq/morse/morse_smale.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/morse/discrete_gradient.h"
+#include "ssq/util/errors.h"
+#include "ssq/util/log.h"
+
+namespace ssq::morse {
+namespace {
+
+using complex::Complex;
+using complex::NodeType;
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// ---------------------------------------------------------------------------
+// Combinatorial simplification (§4.2) on the graph of saddles and extrema.
+
+struct CriticalCells {
+  std::vector<int> saddle_edge;
+  std::vector<double> saddle_value;
+  std::vector<std::array<int, 2>> down, up;  // extremum ids (mins first, then maxima)
+  std::vector<int> extremum_cell;            // vertex of a min, face of a max
+  std::vector<char> extremum_is_max;
+  std::vector<double> extremum_value;
+};
+
+double face_value(const mesh::TriMesh& mesh, const std::vector<double>& f, int face) {
+  return std::max({f[mesh.F()(face, 0)], f[mesh.F()(face, 1)], f[mesh.F()(face, 2)]});
+}
+
+CriticalCells critical_cells(const DiscreteGradient& g) {
+  const mesh::TriMesh& mesh = g.mesh();
+  const std::vector<double>& f = g.values();
+  CriticalCells c;
+  std::vector<int> min_id(mesh.num_vertices(), -1), max_id(mesh.num_faces(), -1);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (g.is_critical_vertex(v)) {
+      min_id[v] = static_cast<int>(c.extremum_cell.size());
+      c.extremum_cell.push_back(v);
+      c.extremum_is_max.push_back(0);
+      c.extremum_value.push_back(f[v]);
+    }
+  for (int t = 0; t < mesh.num_faces(); ++t)
+    if (g.is_critical_face(t)) {
+      max_id[t] = static_cast<int>(c.extremum_cell.size());
+      c.extremum_cell.push_back(t);
+      c.extremum_is_max.push_back(1);
+      c.extremum_value.push_back(face_value(mesh, f, t));
+    }
+  // Roots of every vertex / face, memoised along each path.
+  std::vector<int> vertex_root(mesh.num_vertices(), -1), face_root(mesh.num_faces(), -1);
+  std::vector<int> trail;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    int x = v;
+    trail.clear();
+    while (vertex_root[x] < 0 && !g.is_critical_vertex(x)) {
+      trail.push_back(x);
+      x = g.descend(x);
+    }
+    const int root = vertex_root[x] >= 0 ? vertex_root[x] : min_id[x];
+    vertex_root[x] = root;
+    for (int y : trail) vertex_root[y] = root;
+  }
+  for (int t = 0; t < mesh.num_faces(); ++t) {
+    int x = t;
+    trail.clear();
+    while (face_root[x] < 0 && !g.is_critical_face(x)) {
+      trail.push_back(x);
+      x = g.ascend(x);
+    }
+    const int root = face_root[x] >= 0 ? face_root[x] : max_id[x];
+    face_root[x] = root;
+    for (int y : trail) face_root[y] = root;
+  }
+  for (int e = 0; e < mesh.num_edges(); ++e) {
+    if (!g.is_critical_edge(e)) continue;
+    const int h = mesh.edge_halfedge(e);
+    c.saddle_edge.push_back(e);
+    c.saddle_value.push_back(std::max(f[mesh.tail(h)], f[mesh.head(h)]));
+    c.down.push_back({vertex_root[mesh.tail(h)], vertex_root[mesh.head(h)]});
+    c.up.push_back({face_root[mesh::TriMesh::face(h)], face_root[mesh::TriMesh::face(mesh.twin(h))]});
+  }
+  return c;
+}
+
+struct Cancellation {
+  int saddle, extremum;
+  double persistence;
+  int low_valence_after;  // extrema of valence ≤ 2 once this cancellation is done
+};
+
+// Greedy cancellation in order of persistence up to `limit` (absolute).
+std::vector<Cancellation> simulate_cancellations(const CriticalCells& c, double limit, int& low_valence_initial) {
+  const int ns = static_cast<int>(c.saddle_edge.size());
+  const int ne = static_cast<int>(c.extremum_cell.size());
+  std::vector<int> parent(ne), valence(ne, 0);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> saddle_alive(ns, 1), extremum_alive(ne, 1);
+  std::vector<std::vector<int>> incident(ne);
+  for (int s = 0; s < ns; ++s)
+    for (const auto* ends : {&c.down[s], &c.up[s]})
+      for (int x : *ends) {
+        ++valence[x];
+        incident[x].push_back(s);
+      }
+  int low = 0;
+  for (int x = 0; x < ne; ++x) low += valence[x] <= 2;
+  low_valence_initial = low;
+  auto set_valence = [&](int x, int value) {
+    low += (value <= 2) - (valence[x] <= 2);
+    valence[x] = value;
+  };
+
+  using Entry = std::tuple<double, int, int>;  // persistence, saddle, extremum
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  auto push = [&](int s, int x) { queue.push({std::abs(c.saddle_value[s] - c.extremum_value[x]), s, x}); };
+  for (int s = 0; s < ns; ++s)
+    for (const auto* ends : {&c.down[s], &c.up[s]})
+      for (int x : *ends) push(s, x);
+
+  std::vector<Cancellation> steps;
+  while (!queue.empty()) {
+    const auto [persistence, s, x] = queue.top();
+    queue.pop();
+    if (!saddle_alive[s] || !extremum_alive[x]) continue;
+    const auto& same = c.extremum_is_max[x] ? c.up[s] : c.down[s];
+    const auto& other = c.extremum_is_max[x] ? c.down[s] : c.up[s];
+    const int a = find_root(parent, same[0]), b = find_root(parent, same[1]);
+    if ((a != x && b != x) || a == b) continue;  // stale, or two arcs join them
+    if (persistence > limit) break;
+    const int y = a == x ? b : a;
+    // x's other arcs move to y, the arc s–y disappears, and so do s's other two arcs.
+    set_valence(y, valence[y] + valence[x] - 2);
+    set_valence(x, 3);  // dead: no longer counted
+    for (int z : other) {
+      const int r = find_root(parent, z);
+      set_valence(r, valence[r] - 1);
+    }
+    saddle_alive[s] = 0;
+    extremum_alive[x] = 0;
+    parent[x] = y;
+    for (int t : incident[x])
+      if (saddle_alive[t]) {
+        push(t, y);
+        incident[y].push_back(t);
+      }
+    std::vector<int>().swap(incident[x]);
+    steps.push_back({s, x, persistence, low});
+  }
+  return steps;
+}
+
+// ---------------------------------------------------------------------------
+// From a discrete gradient to the complex: nodes, arcs, patches, ownership.
+
+struct Tracer {
+  const DiscreteGradient& g;
+  const mesh::TriMesh& mesh;
+  const std::vector<double>& f;
+  std::vector<int> node_of_vertex;  // extremum node at a min vertex
+  std::vector<int> node_of_face;    // extremum node at a max triangle
+  std::vector<int> saddle_of_edge;  // saddle index of a critical edge
+  std::vector<int> saddle_node;     // node index of saddle i
+  std::vector<int> saddle_halfedge;
+  std::vector<char> descending_edge, ascending_edge;  // edges covered by separatrices
+
+  explicit Tracer(const DiscreteGradient& gradient) : g(gradient), mesh(gradient.mesh()), f(gradient.values()) {}
+
+  int highest_vertex(int face) const {
+    int best = mesh.F()(face, 0);
+    for (int k = 1; k < 3; ++k)
+      if (lower(f, best, mesh.F()(face, k))) best = mesh.F()(face, k);
+    return best;
+  }
+
+  Complex build() {
+    Complex c;
+    const int nv = mesh.num_vertices();
+    node_of_vertex.assign(nv, -1);
+    node_of_face.assign(mesh.num_faces(), -1);
+    saddle_of_edge.assign(mesh.num_edges(), -1);
+    std::vector<int> extremum_at_vertex(nv, -1);
+    for (int v = 0; v < nv; ++v)
+      if (g.is_critical_vertex(v)) {
+        node_of_vertex[v] = static_cast<int>(c.nodes.size());
+        extremum_at_vertex[v] = node_of_vertex[v];
+        c.nodes.push_back({v, NodeType::Min, 1});
+      }
+    for (int t = 0; t < mesh.num_faces(); ++t)
+      if (g.is_critical_face(t)) {
+        const int v = highest_vertex(t);
+        if (extremum_at_vertex[v] >= 0)
+          throw std::logic_error("two extrema at vertex " + std::to_string(v));
+        node_of_face[t] = static_cast<int>(c.nodes.size());
+        extremum_at_vertex[v] = node_of_face[t];
+        c.nodes.push_back({v, NodeType::Max, 1});
+      }
+    for (int e = 0; e < mesh.num_edges(); ++e) {
+      if (!g.is_critical_edge(e)) continue;
+      const int h = mesh.edge_halfedge(e);
+      int a = mesh.tail(h), b = mesh.head(h);
+      if (lower(f, a, b)) std::swap(a, b);  // a is the higher endpoint
+      if (extremum_at_vertex[a] >= 0) std::swap(a, b);
+      if (extremum_at_vertex[a] >= 0)
+        throw std::logic_error("saddle edge between two extrema at vertices " + std::to_string(a) + ", " + std::to_string(b));
+      saddle_of_edge[e] = static_cast<int>(saddle_node.size());
+      saddle_node.push_back(static_cast<int>(c.nodes.size()));
+      saddle_halfedge.push_back(h);
+      c.nodes.push_back({a, NodeType::Saddle, 1});
+    }
+    const int ns = static_cast<int>(saddle_node.size());
+
+    // Arcs 4i+k around saddle i, counter-clockwise: 0 descends through head(h),
+    // 1 ascends into face(h), 2 descends through tail(h), 3 ascends into face(twin h).
+    descending_edge.assign(mesh.num_edges(), 0);
+    ascending_edge.assign(mesh.num_edges(), 0);
+    c.arcs.resize(4 * ns);
+    for (int i = 0; i < ns; ++i) {
+      const int h = saddle_halfedge[i];
+      const int w = c.nodes[saddle_node[i]].vertex;
+      descending_edge[mesh.edge(h)] = ascending_edge[mesh.edge(h)] = 1;
+      c.arcs[4 * i + 0] = descending_arc(i, w, mesh.head(h));
+      c.arcs[4 * i + 1] = ascending_arc(i, w, h);
+      c.arcs[4 * i + 2] = descending_arc(i, w, mesh.tail(h));
+      c.arcs[4 * i + 3] = ascending_arc(i, w, mesh.twin(h));
+    }
+
+    // Counter-clockwise order of the arcs arriving at every extremum.
+    std::vector<std::vector<int>> ring(c.nodes.size());
+    std::vector<int> position(4 * ns, -1);
+    for (int v = 0; v < nv; ++v)
+      if (node_of_vertex[v] >= 0) ring[node_of_vertex[v]] = arcs_around_minimum(v);
+    for (int t = 0; t < mesh.num_faces(); ++t)
+      if (node_of_face[t] >= 0) ring[node_of_face[t]] = arcs_around_maximum(t);
+    for (const auto& list : ring)
+      for (int k = 0; k < static_cast<int>(list.size()); ++k) {
+        if (position[list[k]] >= 0) throw std::logic_error("arc reached twice in the arc orders");
+        position[list[k]] = k;
+      }
+    for (int a = 0; a < 4 * ns; ++a)
+      if (position[a] < 0) throw std::logic_error("arc " + std::to_string(a) + " missing from its extremum's order");
+
+    // Faces of the arc graph: follow each dart, turning to the clockwise-next
+    // arc at every node, so the face stays on the left (counter-clockwise).
+    std::vector<char> used(8 * ns, 0);  // dart 2a: saddle→extremum, 2a+1: extremum→saddle
+    auto next_dart = [&](int d) {
+      const int a = d / 2;
+      if (d % 2 == 0) {
+        const auto& list = ring[c.arcs[a].nodes[1]];
+        const int n = static_cast<int>(list.size());
+        return 2 * list[(position[a] + n - 1) % n] + 1;
+      }
+      return 2 * (4 * (a / 4) + (a % 4 + 3) % 4);
+    };
+    std::vector<std::array<int, 4>> patch_darts;
+    for (int d0 = 0; d0 < 8 * ns; d0 += 2) {
+      if (used[d0]) continue;
+      std::array<int, 4> darts{};
+      int d = d0;
+      for (int k = 0; k < 4; ++k) {
+        if (used[d]) throw std::logic_error("a face of the complex is not a quadrilateral");
+        used[d] = 1;
+        darts[k] = d;
+        d = next_dart(d);
+      }
+      if (d != d0) throw std::logic_error("a face of the complex is not a quadrilateral");
+      // darts: s0→x0, x0→s1, s1→x1, x1→s0. Start the patch at its minimum.
+      const int x0 = c.arcs[darts[0] / 2].nodes[1], x1 = c.arcs[darts[2] / 2].nodes[1];
+      if (c.nodes[x0].type == c.nodes[x1].type) throw std::logic_error("a patch has two extrema of the same type");
+      const int s0 = c.arcs[darts[0] / 2].nodes[0], s1 = c.arcs[darts[2] / 2].nodes[0];
+      complex::Patch p;
+      if (c.nodes[x0].type == NodeType::Min) {
+        p.nodes = {x0, s1, x1, s0};
+        p.arcs = {darts[1] / 2, darts[2] / 2, darts[3] / 2, darts[0] / 2};
+      } else {
+        p.nodes = {x1, s0, x0, s1};
+        p.arcs = {darts[3] / 2, darts[0] / 2, darts[1] / 2, darts[2] / 2};
+      }
+      c.patches.push_back(p);
+      patch_darts.push_back(darts);
+    }
+    if (ns > 0) assign_vertices(c, patch_darts);  // without saddles there are no patches to own vertices
+    else c.vertex_patch.assign(nv, -1);
+    return c;
+  }
+
+  complex::Arc descending_arc(int saddle, int w, int z) {
+    complex::Arc arc;
+    arc.path.push_back(w);
+    if (z != w) arc.path.push_back(z);
+    int x = z;
+    for (int e; (e = g.vertex_edge(x)) >= 0;) {
+      descending_edge[e] = 1;
+      x = g.descend(x);
+      arc.path.push_back(x);
+    }
+    arc.nodes = {saddle_node[saddle], node_of_vertex[x]};
+    return arc;
+  }
+
+  // The strip of triangles from face(h0) to a maximum, written as the chain of
+  // its vertices on the side of w (the strip's left if w = tail(h0)).
+  complex::Arc ascending_arc(int saddle, int w, int h0) {
+    complex::Arc arc;
+    const bool left = w == mesh.tail(h0);
+    arc.path.push_back(w);
+    int t = mesh::TriMesh::face(h0);
+    for (int e; (e = g.face_edge(t)) >= 0;) {
+      ascending_edge[e] = 1;
+      const int out = g.halfedge_in_face(e, t);
+      const int side = left ? mesh.head(out) : mesh.tail(out);
+      if (side != arc.path.back()) arc.path.push_back(side);
+      t = mesh::TriMesh::face(mesh.twin(out));
+    }
+    const int top = highest_vertex(t);
+    if (top != arc.path.back()) arc.path.push_back(top);
+    arc.nodes = {saddle_node[saddle], node_of_face[t]};
+    return arc;
+  }
+
+  // Depth-first walk of the descending V-path tree of a minimum: visiting each
+  // vertex's edges counter-clockwise after the edge to its parent lists the
+  // arcs in counter-clockwise order as they arrive at the root.
+  std::vector<int> arcs_around_minimum(int root) {
+    std::vector<int> order;
+    struct Frame {
+      int h, stop;
+    };
+    std::vector<Frame> stack{{mesh.outgoing(root), mesh.outgoing(root)}};
+    bool first = true;
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      if (frame.h < 0) {
+        stack.pop_back();
+        continue;
+      }
+      const int h = frame.h;
+      const int next = mesh.rotate_ccw(h);
+      frame.h = next == frame.stop ? -1 : next;
+      if (first) first = false;
+      const int e = mesh.edge(h), x = mesh.tail(h), y = mesh.head(h);
+      if (saddle_of_edge[e] >= 0) {
+        const int i = saddle_of_edge[e];
+        order.push_back(4 * i + (x == mesh.head(saddle_halfedge[i]) ? 0 : 2));
+      } else if (g.vertex_edge(y) == e) {
+        const int back = mesh.twin(h);
+        stack.push_back({mesh.rotate_ccw(back), back});
+      }
+    }
+    return order;
+  }
+
+  std::vector<int> arcs_around_maximum(int root) {
+    std::vector<int> order;
+    struct Frame {
+      int h, remaining;
+    };
+    std::vector<Frame> stack{{3 * root, 3}};
+    while (!stack.empty()) {
+      Frame& frame = stack.back();
+      if (frame.remaining == 0) {
+        stack.pop_back();
+        continue;
+      }
+      const int h = frame.h;
+      frame.h = mesh::TriMesh::next(h);
+      --frame.remaining;
+      const int e = mesh.edge(h);
+      if (saddle_of_edge[e] >= 0) {
+        const int i = saddle_of_edge[e];
+        order.push_back(4 * i + (h == saddle_halfedge[i] ? 1 : 3));
+      } else {
+        const int back = mesh.twin(h);
+        if (g.face_edge(mesh::TriMesh::face(back)) == e) stack.push_back({mesh::TriMesh::next(back), 2});
+      }
+    }
+    return order;
+  }
+
+  // Patch of every corner (halfedge h = the corner at tail(h) in face(h)):
+  // corners are joined across edges not on descending separatrices and along
+  // edges not crossed by ascending ones; each region is then named by the
+  // corners beside its saddles.
+  void assign_vertices(Complex& c, const std::vector<std::array<int, 4>>& patch_darts) {
+    const int nh = mesh.num_halfedges();
+    std::vector<int> parent(nh);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
+    for (int h = 0; h < nh; ++h) {
+      const int e = mesh.edge(h);
+      if (!descending_edge[e]) unite(h, mesh::TriMesh::next(mesh.twin(h)));
+      if (!ascending_edge[e]) unite(h, mesh::TriMesh::next(h));
+    }
+    std::vector<int> region_patch(nh, -1);
+    for (int p = 0; p < static_cast<int>(patch_darts.size()); ++p)
+      for (int d : patch_darts[p]) {
+        const int a = d / 2, k = a % 4, h = saddle_halfedge[a / 4];
+        const bool forward = d % 2 == 0;
+        int corner;
+        if (k == 0) corner = forward ? mesh::TriMesh::next(h) : mesh.twin(h);
+        else if (k == 2) corner = forward ? mesh::TriMesh::next(mesh.twin(h)) : h;
+        else {
+          const int g0 = k == 1 ? h : mesh.twin(h);
+          corner = forward ? g0 : mesh::TriMesh::next(g0);
+        }
+        int& owner = region_patch[find_root(parent, corner)];
+        if (owner >= 0 && owner != p) throw std::logic_error("two patches claim the same region");
+        owner = p;
+      }
+    c.vertex_patch.assign(mesh.num_vertices(), -1);
+    std::vector<char> is_node(mesh.num_vertices(), 0);
+    for (const auto& n : c.nodes) is_node[n.vertex] = 1;
+    std::vector<std::pair<int, double>> share;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (is_node[v]) continue;
+      share.clear();
+      for (int h : mesh.outgoing_halfedges(v)) {
+        const int p = region_patch[find_root(parent, h)];
+        if (p < 0) throw std::logic_error("a region of the surface belongs to no patch");
+        const Eigen::Vector3d a = mesh.position(mesh.head(h)) - mesh.position(v);
+        const Eigen::Vector3d b = mesh.position(mesh.opposite(h)) - mesh.position(v);
+        const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+        auto it = std::find_if(share.begin(), share.end(), [&](const auto& s) { return s.first == p; });
+        if (it == share.end()) share.push_back({p, angle});
+        else it->second += angle;
+      }
+      auto best = share.begin();
+      for (auto it = share.begin(); it != share.end(); ++it)
+        if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
+      c.vertex_patch[v] = best->first;
+    }
+  }
+};
+
+// ---------------------------------------------------------------------------
+// Anti-cancellation (§4.2): raise the valence of extrema of valence ≤ 2.
+
+// A complex needs a saddle to have patches: split the middle vertex of the
+// descending path from the maximum to the minimum into a new minimum and saddle.
+bool add_first_saddle(DiscreteGradient& g, const Tracer& tracer) {
+  const mesh::TriMesh& mesh = g.mesh();
+  int top = -1;
+  for (int t = 0; t < mesh.num_faces() && top < 0; ++t)
+    if (g.is_critical_face(t)) top = tracer.highest_vertex(t);
+  if (top < 0) return false;
+  std::vector<int> path{top};
+  while (g.descend(path.back()) >= 0) path.push_back(g.descend(path.back()));
+  // Candidates: v with v and its successor u both regular (u ≠ the minimum).
+  std::vector<int> candidates;
+  for (std::size_t k = 1; k + 2 < path.size(); ++k) candidates.push_back(path[k]);
+  if (candidates.empty())
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      const int u = g.descend(v);
+      if (v != top && u >= 0 && g.descend(u) >= 0 && u != top) candidates.push_back(v);
+    }
+  if (candidates.empty()) return false;
+  g.split_vertex(candidates[candidates.size() / 2]);
+  return true;
+}
+
+// One anti-cancellation for the first extremum of valence ≤ 2 that can be
+// helped: a neighbouring extremum X (across a patch) of valence k ≥ 4 is split
+// along one of the two arcs that bound their common patch, at a vertex where
+// between 2 and k−2 of X's arcs run together, so that the new saddle borders
+// the patch (and the low-valence extremum gains an arc) while neither part of X
+// drops below valence 3. Returns false when no extremum can be helped.
+bool anticancel_once(DiscreteGradient& g, const Complex& c, std::vector<char>& hopeless) {
+  const std::vector<int> valence = c.node_valences();
+  const int nn = static_cast<int>(c.nodes.size());
+  // Arcs through each vertex, per extremum: counted along descending (minimum) paths only;
+  // maxima are handled symmetrically through the ascending strips' faces, which
+  // this implementation does not split: only minima are split, helping maxima.
+  for (int e = 0; e < nn; ++e) {
+    if (c.nodes[e].type != NodeType::Max || valence[e] > 2 || hopeless[e]) continue;
+    // Neighbouring minima through the patches around e, highest valence first.
+    std::vector<std::pair<int, int>> options;  // (patch, min node)
+    for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)
+      if (c.patches[p].nodes[2] == e) options.push_back({p, c.patches[p].nodes[0]});
+    std::sort(options.begin(), options.end(),
+              [&](const auto& a, const auto& b) { return valence[a.second] > valence[b.second]; });
+    for (auto [p, x] : options) {
+      const int k = valence[x];
+      if (k < 4) continue;
+      // Count, for every vertex, how many of x's arcs pass through it.
+      const int nv = static_cast<int>(c.vertex_patch.size());
+      std::vector<int> count_at(nv, 0);
+      for (const auto& arc : c.arcs)
+        if (arc.nodes[1] == x)
+          for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) ++count_at[arc.path[i]];
+      const complex::Patch& patch = c.patches[p];
+      const complex::Arc& side_a = c.arcs[patch.arcs[3]];  // saddle s' → x
+      const complex::Arc& side_b = c.arcs[patch.arcs[0]];  // x → saddle s (stored saddle → x)
+      std::vector<char> on_b(nv, 0), on_a(nv, 0), is_node(nv, 0);
+      for (const auto& n : c.nodes) is_node[n.vertex] = 1;
+      for (int v : side_b.path) on_b[v] = 1;
+      for (int v : side_a.path) on_a[v] = 1;
+      int best = -1, best_balance = 0;
+      for (const auto* side : {&side_a, &side_b}) {
+        const auto& other = side == &side_a ? on_b : on_a;
+        for (std::size_t i = 1; i + 2 < side->path.size(); ++i) {
+          const int v = side->path[i], u = side->path[i + 1];
+          if (other[v] || is_node[v] || is_node[u] || g.descend(v) != u) continue;
+          const int group = count_at[v];
+          const int balance = std::min(group + 1, k - group + 1);
+          if (group >= 2 && k - group >= 2 && balance > best_balance) {
+            best_balance = balance;
+            best = v;
+          }
+        }
+      }
+      if (best >= 0) {
+        g.split_vertex(best);
+        return true;
+      }
+    }
+    hopeless[e] = 1;
+  }
+  return false;
+}
+
+}  // namespace
+
+Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>& f, const MorseSmaleOptions& options) {
+  if (!mesh.is_closed()) throw InputError("the Morse-Smale complex needs a closed mesh (this one has a boundary)");
+  if (mesh.num_components() != 1) throw InputError("the Morse-Smale complex needs a connected mesh");
+  if (static_cast<int>(f.size()) != mesh.num_vertices())
+    throw InputError("the scalar field has " + std::to_string(f.size()) + " values for " +
+                     std::to_string(mesh.num_vertices()) + " vertices");
+  for (std::size_t v = 0; v < f.size(); ++v)
+    if (!std::isfinite(f[v])) throw InputError("the scalar field is not finite at vertex " + std::to_string(v));
+  if (options.persistence && !(*options.persistence >= 0))
+    throw UsageError("the persistence threshold must be a non-negative fraction of the range");
+
+  DiscreteGradient g(mesh, f);
+  const CriticalCells cells = critical_cells(g);
+  const auto [lo_it, hi_it] = std::minmax_element(f.begin(), f.end());
+  const double range = *hi_it - *lo_it;
+
+  complex::Simplification info;
+  for (std::size_t x = 0; x < cells.extremum_cell.size(); ++x) ++(cells.extremum_is_max[x] ? info.before.max : info.before.min);
+  info.before.saddle = static_cast<int>(cells.saddle_edge.size());
+
+  // Run the greedy cancellations once up to the largest admissible threshold;
+  // each smaller threshold selects a prefix of the same sequence.
+  const double largest = options.persistence ? *options.persistence : options.max_threshold;
+  int low_initial = 0;
+  const std::vector<Cancellation> steps = simulate_cancellations(cells, largest * range, low_initial);
+  info.low_valence_before = low_initial;
+  std::size_t chosen = steps.size();
+  info.threshold = largest;
+  info.automatic = !options.persistence;
+  if (!options.persistence) {
+    // Prefix ends: the last step whose running maximum persistence is ≤ t.
+    double running = 0;
+    std::size_t base = 0;
+    while (base < steps.size() && std::max(running, steps[base].persistence) <= options.min_threshold * range)
+      running = std::max(running, steps[base++].persistence);
+    chosen = base;
+    int best_low = base == 0 ? low_initial : steps[base - 1].low_valence_after;
+    info.threshold = options.min_threshold;
+    for (std::size_t k = base; k < steps.size(); ++k) {
+      running = std::max(running, steps[k].persistence);
+      const bool run_ends = k + 1 == steps.size() || steps[k + 1].persistence > running;
+      if (run_ends && steps[k].low_valence_after < best_low) {
+        best_low = steps[k].low_valence_after;
+        chosen = k + 1;
+        info.threshold = running / range;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < chosen; ++k) {
+    const int s = steps[k].saddle, x = steps[k].extremum;
+    if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
+    else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
+  }
+  info.cancellations = static_cast<int>(chosen);
+
+  Tracer tracer(g);
+  Complex c = tracer.build();
+  if (c.counts().saddle == 0) {
+    if (!add_first_saddle(g, tracer))
+      throw NumericalError("the mesh is too coarse for a complex with a saddle (" + std::to_string(mesh.num_vertices()) +
+                           " vertices)");
+    ++info.anticancellations;
+    c = Tracer(g).build();
+  }
+  if (options.fix_low_valence) {
+    std::vector<char> hopeless(c.nodes.size() * 2 + 16, 0);
+    for (int round = 0; round < 64; ++round) {
+      hopeless.assign(c.nodes.size(), 0);
+      if (!anticancel_once(g, c, hopeless)) break;
+      ++info.anticancellations;
+      c = Tracer(g).build();
+    }
+  }
+  c.kind = complex::ComplexKind::Primal;
+  c.mesh_fingerprint = mesh::fingerprint(mesh);
+  c.mesh_vertices = mesh.num_vertices();
+  info.after = c.counts();
+  int low_after = 0;
+  const std::vector<int> valence = c.node_valences();
+  for (std::size_t n = 0; n < c.nodes.size(); ++n) low_after += c.nodes[n].type != NodeType::Saddle && valence[n] <= 2;
+  info.low_valence_after = low_after;
+  c.simplification = info;
+  try {
+    complex::validate_complex(mesh, c, "Morse-Smale complex");
+  } catch (const InputError& e) {
+    throw std::logic_error(std::string("internal error: ") + e.what());
+  }
+  return c;
+}
+
+}  // namespace ssq::morse

@@ -1,0 +1,50 @@
+#pragma once
+// The primal Morse–Smale complex of a per-vertex scalar field (§4.1) with
+// topological noise removal (§4.2), as a quadrangular base complex.
+//
+// Pipeline: discrete gradient by lower stars (discrete_gradient.h: simulation
+// of simplicity, multi-saddles split) → combinatorial complex → greedy
+// cancellation of saddle–extremum pairs joined by exactly one arc, by
+// increasing persistence |f(saddle) − f(extremum)| / (max f − min f), up to the
+// threshold → the chosen cancellations are applied to the gradient by V-path
+// reversal, so the arcs of the simplified complex are again V-paths and hence
+// embedded along mesh edges, merging but never crossing → anti-cancellations
+// for extrema of valence ≤ 2 → geometry, patches and vertex ownership.
+//
+// Geometry of the result (complex.h for the format):
+//  * a minimum is its vertex; a saddle (critical edge) is its higher endpoint;
+//    a maximum (critical triangle) is its highest vertex;
+//  * descending arcs are the V-paths along mesh edges; ascending arcs are dual
+//    V-paths (triangle strips), written as the chain of strip vertices on the
+//    side of the strip where the saddle vertex lies;
+//  * patches are the faces of the arc graph, with merged arcs ordered as the
+//    V-paths they are; vertex ownership follows complex.h.
+#include <optional>
+#include <vector>
+
+#include "ssq/complex/complex.h"
+#include "ssq/mesh/tri_mesh.h"
+
+namespace ssq::morse {
+
+struct MorseSmaleOptions {
+  // Fixed persistence threshold as a fraction of the range (0.002 = 0.2 %);
+  // none: chosen automatically in [min_threshold, max_threshold] as the
+  // smallest that leaves the fewest extrema of valence ≤ 2 (the paper's rule).
+  std::optional<double> persistence;
+  double min_threshold = 0.0005;
+  double max_threshold = 0.005;
+  // Anti-cancel the highest-valence neighbour of each remaining extremum of
+  // valence ≤ 2 (§4.2, last paragraph). A complex without saddles (e.g. the
+  // height function of a sphere) always gets one saddle, so that it has patches.
+  bool fix_low_valence = true;
+};
+
+// \pre mesh closed and connected.
+// \throw InputError when f has the wrong size or a non-finite value, or the mesh
+//        has a boundary or several components; std::logic_error if an internal
+//        invariant fails (a bug).
+complex::Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>& f,
+                                     const MorseSmaleOptions& options = {});
+
+}  // namespace ssq::morse

@@ -1,0 +1,148 @@
+// Morse–Smale complexes (§4.1–4.2): invariants for every eigenvector of
+// several closed surfaces, the torus complexes of Fig. 8, noise removal and
+// degenerate functions.
+#include <catch2/catch.hpp>
+#include <map>
+#include <random>
+
+#include "morse/morse_fixtures.h"
+#include "ssq/complex/complex.h"
+#include "ssq/io/mesh_io.h"
+#include "ssq/mesh/generate.h"
+#include "ssq/morse/discrete_gradient.h"
+#include "ssq/morse/morse_smale.h"
+#include "ssq/util/errors.h"
+#include "test_support.h"
+
+using namespace ssq;
+using complex::NodeType;
+
+namespace {
+
+// Properties beyond validate_complex: every patch is a connected region in the
+// sense that two adjacent vertices lying on no arc belong to the same patch.
+void require_consistent_ownership(const mesh::TriMesh& mesh, const complex::Complex& c) {
+  std::vector<char> on_arc(mesh.num_vertices(), 0);
+  for (const auto& a : c.arcs)
+    for (int v : a.path) on_arc[v] = 1;
+  int violations = 0;
+  for (int h = 0; h < mesh.num_halfedges(); ++h) {
+    const int u = mesh.tail(h), v = mesh.head(h);
+    if (!on_arc[u] && !on_arc[v] && c.vertex_patch[u] != c.vertex_patch[v]) ++violations;
+  }
+  REQUIRE(violations == 0);
+}
+
+void check_all_eigenvectors(const mesh::TriMesh& mesh, int first, int last) {
+  const Eigen::MatrixXd vectors = test::low_eigenvectors(mesh, last + 1);
+  for (int i = first; i <= last; ++i) {
+    INFO("eigenvector " << i);
+    const complex::Complex c = morse::morse_smale_complex(mesh, test::column(vectors, i));
+    REQUIRE_NOTHROW(complex::validate_complex(mesh, c));
+    const auto n = c.counts();
+    REQUIRE(n.min + n.max - n.saddle == mesh.euler_characteristic());
+    REQUIRE(c.patches.size() == 2u * n.saddle);
+    require_consistent_ownership(mesh, c);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("discrete gradient: critical cells satisfy the Euler formula", "[morse]") {
+  const mesh::TriMesh mesh = mesh::make_genus_surface(2, 4);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> f(mesh.num_vertices());
+  for (double& x : f) x = u(rng);
+  morse::DiscreteGradient g(mesh, f);
+  int c0 = 0, c1 = 0, c2 = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) c0 += g.is_critical_vertex(v);
+  for (int e = 0; e < mesh.num_edges(); ++e) c1 += g.is_critical_edge(e);
+  for (int t = 0; t < mesh.num_faces(); ++t) c2 += g.is_critical_face(t);
+  REQUIRE(c0 - c1 + c2 == mesh.euler_characteristic());
+  REQUIRE(c1 > 10);
+}
+
+TEST_CASE("torus eigenfunctions 8 and 16 (Fig. 8): all nodes have valence 4", "[morse]") {
+  const mesh::TriMesh torus = mesh::make_torus(40, 40);
+  const Eigen::MatrixXd vectors = test::low_eigenvectors(torus, 17);
+  for (int paper_index : {8, 16}) {
+    INFO("eigenfunction " << paper_index);
+    // The paper counts from e_1 = constant; column i of the solver is e_{i+1}.
+    const complex::Complex c = morse::morse_smale_complex(torus, test::column(vectors, paper_index - 1));
+    complex::validate_complex(torus, c);
+    for (int valence : c.node_valences()) REQUIRE(valence == 4);
+  }
+}
+
+TEST_CASE("invariants for every eigenvector of a sphere", "[morse][slow]") {
+  check_all_eigenvectors(mesh::make_icosphere(3), 1, 80);
+}
+
+TEST_CASE("invariants for every eigenvector of genus-2 and genus-3 surfaces", "[morse][slow]") {
+  check_all_eigenvectors(mesh::make_genus_surface(2, 5), 1, 80);
+  check_all_eigenvectors(mesh::make_genus_surface(3, 5), 1, 80);
+}
+
+TEST_CASE("invariants for every eigenvector of the shared genus-2 and genus-3 meshes", "[morse][slow]") {
+  for (const char* name : {"eight.obj", "3holes.obj"}) {
+    const std::string path = test::shared_mesh(name);
+    if (path.empty()) continue;
+    INFO(name);
+    check_all_eigenvectors(io::load_mesh(path), 1, 80);
+  }
+}
+
+TEST_CASE("noise is simplified back to the clean critical points", "[morse]") {
+  const mesh::TriMesh mesh = mesh::make_icosphere(4);
+  const Eigen::MatrixXd vectors = test::low_eigenvectors(mesh, 12);
+  const std::vector<double> clean = test::column(vectors, 10);
+  const auto [lo, hi] = std::minmax_element(clean.begin(), clean.end());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> noisy = clean;
+  for (double& x : noisy) x += 1e-4 * (*hi - *lo) * u(rng);
+  const auto a = morse::morse_smale_complex(mesh, clean).counts();
+  morse::MorseSmaleOptions fixed;
+  const complex::Complex c = morse::morse_smale_complex(mesh, noisy, fixed);
+  REQUIRE(c.simplification.before.saddle > a.saddle);
+  const auto b = c.counts();
+  REQUIRE(b.min == a.min);
+  REQUIRE(b.max == a.max);
+  REQUIRE(b.saddle == a.saddle);
+}
+
+TEST_CASE("degenerate functions give valid complexes", "[morse]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(3);
+  const mesh::TriMesh torus = mesh::make_torus(16, 12);
+  for (const mesh::TriMesh* m : {&sphere, &torus}) {
+    const int n = m->num_vertices();
+    std::vector<double> constant(n, 1.0), plateaus(n), steps(n), random(n);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int v = 0; v < n; ++v) {
+      plateaus[v] = std::round(3 * m->V()(v, 0));
+      steps[v] = m->V()(v, 2) > 0 ? 1.0 : 0.0;
+      random[v] = u(rng);
+    }
+    for (const auto* f : {&constant, &plateaus, &steps, &random}) {
+      const complex::Complex c = morse::morse_smale_complex(*m, *f);
+      REQUIRE_NOTHROW(complex::validate_complex(*m, c));
+      require_consistent_ownership(*m, c);
+      morse::MorseSmaleOptions none;
+      none.persistence = 0.0;
+      none.fix_low_valence = false;
+      const complex::Complex raw = morse::morse_smale_complex(*m, *f, none);
+      REQUIRE_NOTHROW(complex::validate_complex(*m, raw));
+      require_consistent_ownership(*m, raw);
+    }
+  }
+}
+
+TEST_CASE("bad scalar fields are refused", "[morse]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(1);
+  REQUIRE_THROWS_AS(morse::morse_smale_complex(sphere, std::vector<double>(3, 0.0)), InputError);
+  std::vector<double> f(sphere.num_vertices(), 0.0);
+  f[5] = std::nan("");
+  REQUIRE_THROWS_AS(morse::morse_smale_complex(sphere, f), InputError);
+}
