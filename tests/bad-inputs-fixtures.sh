@@ -16,4 +16,5 @@ make_bad_input_fixtures() {
   printf 'ply\nformat binary_little_endian 1.0\nelement vertex 400000000\nproperty double x\nproperty double y\nproperty double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' > huge.ply
   head -c 300 sphere.L.mtx > truncated.mtx
   printf '%%%%MatrixMarket matrix coordinate real general\n99999999 99999999 999999999999\n1 1 1\n' > huge.mtx
+  printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 4\n' > repeated.quad.obj
 }
