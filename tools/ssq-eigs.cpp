@@ -1,5 +1,6 @@
 // ssq-eigs: Laplacian (and mass) matrices → a few eigenpairs, §3.1–3.2.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -18,6 +19,13 @@
 namespace {
 
 using namespace ssq;
+
+std::string seconds(std::chrono::steady_clock::time_point start) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return text;
+}
 
 std::string metadata_value(const io::MatrixFile& file, const std::string& key) {
   auto it = file.metadata.find(key);
@@ -103,10 +111,11 @@ int main(int argc, char** argv) {
   bool binary = false, table = false, no_verify = false;
 
   auto app = cli::make_app("ssq-eigs", "A few eigenpairs of a mesh Laplacian (ARPACK shift-invert)");
-  app->add_option("laplacian", laplacian_path, "Stiffness matrix L (Matrix Market, from ssq-laplace); - for stdin")
+  app->add_option("laplacian", laplacian_path,
+                  "Stiffness matrix L (Matrix Market, from ssq-laplace), or an eigen file with --export-ply; - for stdin")
       ->capture_default_str();
   app->add_option("--mass", mass_path, "Mass matrix M: solve L e = λ M e (without: L e = λ e)");
-  app->add_option("-k,--count", k, "Number of eigenpairs")->required()->check(CLI::PositiveNumber);
+  app->add_option("-k,--count", k, "Number of eigenpairs (required with a matrix)")->check(CLI::PositiveNumber);
   app->add_option("--sigma", sigma, "Return the K eigenvalues nearest this value (default: the K smallest)");
   app->add_option("-o,--output", output, "Eigen file; - for stdout (binary when the name ends in .bin)")
       ->capture_default_str();
@@ -120,8 +129,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app->add_option("--factorization", factorization,
-                  "L - σM factorization: auto (CHOLMOD Cholesky below the spectrum, else UMFPACK LU), cholesky, lu")
-      ->check(CLI::IsMember({"auto", "cholesky", "lu"}))
+                  "L - σM factorization: auto (CHOLMOD LDL^T, UMFPACK LU if unstable), ldlt, cholesky, lu")
+      ->check(CLI::IsMember({"auto", "ldlt", "cholesky", "lu"}))
       ->capture_default_str();
   app->add_flag("--no-verify", no_verify,
                 "Skip the Sylvester inertia count that catches missed copies of repeated eigenvalues");
@@ -142,17 +151,36 @@ int main(int argc, char** argv) {
       } catch (const std::exception&) {
         throw UsageError("--export-ply: eigenvector index '" + export_ply[0] + "' is not a non-negative integer");
       }
-      if (export_index >= k)
-        throw UsageError("--export-ply " + export_ply[0] + ": only eigenvectors 0.." + std::to_string(k - 1) +
-                         " are computed");
     }
     if (laplacian_path == "-" && mass_path == "-") throw UsageError("L and --mass cannot both be stdin");
+    const std::string l_name = io::display_name(laplacian_path);
+    const std::string input = io::read_file(laplacian_path);
+
+    // An eigen file as input: only export one of its eigenvectors.
+    const std::size_t first = input.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && input[first] == '{') {
+      if (export_index < 0) throw UsageError(l_name + " is an eigen file: give --export-ply I OUT.ply --mesh MESH");
+      if (k || sigma || !mass_path.empty() || table || binary)
+        throw UsageError(l_name + " is an eigen file: -k, --sigma, --mass, --table and --binary do not apply");
+      const auto start = std::chrono::steady_clock::now();
+      const spectral::EigenFile eigs = spectral::parse_eigen_file(input, l_name);
+      log::info("parsed " + l_name + " (" + std::to_string(input.size()) + " bytes) in " +
+                seconds(start) + " s");
+      const mesh::TriMesh mesh = load_export_mesh(export_mesh, eigs.mesh_fingerprint, static_cast<int>(eigs.vectors.rows()), l_name);
+      const std::string ply =
+          format_eigenvector_ply(mesh, spectral::eigenvector(eigs, export_index, eigs.mesh_fingerprint, l_name));
+      io::write_file_atomically(export_ply[1], ply);
+      return;
+    }
+    if (k == 0) throw UsageError("-k K is required");
+    if (export_index >= k)
+      throw UsageError("--export-ply " + export_ply[0] + ": only eigenvectors 0.." + std::to_string(k - 1) +
+                       " are computed");
     if (sigma && !std::isfinite(*sigma)) throw UsageError("--sigma must be finite");
     if (output != "-" && (output == laplacian_path || output == mass_path))
       throw UsageError("-o " + output + " would overwrite an input");
 
-    const std::string l_name = io::display_name(laplacian_path);
-    const io::MatrixFile stiffness = io::read_matrix_market(laplacian_path);
+    const io::MatrixFile stiffness = io::parse_matrix_market(input, l_name);
     require_square(stiffness.matrix, l_name);
     if (metadata_value(stiffness, "kind") == "mass")
       throw InputError(l_name + ": is a mass matrix (%ssq kind=mass); give the stiffness matrix first and the mass "
@@ -200,7 +228,8 @@ int main(int argc, char** argv) {
     options.tolerance = tolerance;
     options.max_iterations = max_iterations;
     options.verify_count = !no_verify;
-    options.factorization = factorization == "cholesky" ? spectral::Factorization::Cholesky
+    options.factorization = factorization == "ldlt"       ? spectral::Factorization::Ldlt
+                            : factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
                                                         : spectral::Factorization::Auto;
     const spectral::EigsResult result =
@@ -246,12 +275,17 @@ int main(int argc, char** argv) {
     log::info(summary);
 
     // Everything is computed before anything is written: a failure leaves no file.
+    const auto format_start = std::chrono::steady_clock::now();
     const bool binary_name = output.size() >= 4 && output.compare(output.size() - 4, 4, ".bin") == 0;
     const std::string payload =
         table ? format_eigenvalue_table(eigs) : spectral::format_eigen_file(eigs, binary || binary_name);
+    log::info("formatted the output in " + seconds(format_start) + " s");
     const std::string ply =
         mesh ? format_eigenvector_ply(*mesh, spectral::eigenvector(eigs, export_index, fingerprint, l_name)) : "";
+    const auto start = std::chrono::steady_clock::now();
     io::write_file_atomically(output, payload);
+    log::info("wrote " + io::display_name(output, true) + " (" + std::to_string(payload.size()) + " bytes) in " +
+              seconds(start) + " s");
     if (mesh) io::write_file_atomically(export_ply[1], ply);
   });
 }

@@ -58,9 +58,17 @@ assert all(5.9 < x < 6.1 for x in d["eigenvalues"]) and d["solver"]["eigenvalues
 ssq-eigs L.mtx --mass M.mtx -k 3 --table | grep -q '^1 1.99' || fail "--table"
 
 # --export-ply: eigenvector as vertex quality and colour on the same mesh.
+ssq-generate torus --major 12 --minor 8 -o torus.obj
 ssq-eigs L.mtx --mass M.mtx -k 4 --export-ply 3 v3.ply --mesh sphere.obj -o E4.json
 head -c 400 v3.ply | grep -q "property float quality\|property double quality\|quality" || fail "no quality in PLY"
 head -c 400 v3.ply | grep -q "element vertex 642" || fail "PLY vertex count"
+# ... also from an existing eigen file, either encoding, without solving again.
+ssq-eigs E.bin --export-ply 3 v3.bin.ply --mesh sphere.obj
+ssq-eigs E.json --export-ply 3 v3.json.ply --mesh sphere.obj
+cmp -s v3.bin.ply v3.json.ply || fail "--export-ply from JSON and binary eigen files differ"
+expect_status 2 ssq-eigs E.json -k 3 -o out.json
+expect_status 65 ssq-eigs E.json --export-ply 9 out.ply --mesh sphere.obj
+expect_status 65 ssq-eigs E.json --export-ply 0 out.ply --mesh torus.obj
 
 # Bad inputs: documented status, nothing on stdout, no file left behind.
 ssq-generate torus --major 12 --minor 8 -o torus.obj
