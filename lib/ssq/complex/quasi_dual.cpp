@@ -1,0 +1,198 @@
+#include "ssq/complex/quasi_dual.h"
+
+#include <algorithm>
+#include <deque>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+#include "ssq/util/errors.h"
+
+namespace ssq::complex {
+namespace {
+
+// Patch rotated to start at its minimum: [m, s1, M, s2].
+Patch starting_at_min(const Complex& c, const Patch& p) {
+  int k = 0;
+  while (k < 4 && c.nodes[p.nodes[k]].type != NodeType::Min) ++k;
+  Patch r;
+  for (int i = 0; i < 4; ++i) {
+    r.nodes[i] = p.nodes[(k + i) % 4];
+    r.arcs[i] = p.arcs[(k + i) % 4];
+  }
+  return r;
+}
+
+// Shortest path by edge length from `from` to `to` through vertices with allowed[v] set.
+std::vector<int> shortest_path(const mesh::TriMesh& mesh, int from, int to, const std::vector<char>& allowed,
+                               std::vector<double>& distance, std::vector<int>& previous, std::vector<int>& touched) {
+  for (int v : touched) {
+    distance[v] = std::numeric_limits<double>::infinity();
+    previous[v] = -1;
+  }
+  touched.clear();
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[from] = 0;
+  touched.push_back(from);
+  queue.push({0, from});
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v]) continue;
+    if (v == to) break;
+    for (int h : mesh.outgoing_halfedges(v)) {
+      const int u = mesh.head(h);
+      if (!allowed[u]) continue;
+      const double du = d + (mesh.position(u) - mesh.position(v)).norm();
+      if (du < distance[u]) {
+        if (previous[u] < 0 && u != from) touched.push_back(u);
+        distance[u] = du;
+        previous[u] = v;
+        queue.push({du, u});
+      }
+    }
+  }
+  if (to != from && previous[to] < 0) return {};
+  std::vector<int> path{to};
+  while (path.back() != from) path.push_back(previous[path.back()]);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace
+
+Complex quasi_dual_complex(const mesh::TriMesh& mesh, const Complex& primal) {
+  if (primal.kind != ComplexKind::Primal) throw InputError("the quasi-dual is made from a primal complex");
+  validate_complex(mesh, primal, "primal complex");
+  const int nv = mesh.num_vertices();
+  const int np = static_cast<int>(primal.patches.size());
+
+  Complex dual;
+  dual.kind = ComplexKind::Dual;
+  dual.mesh_fingerprint = primal.mesh_fingerprint;
+  dual.mesh_vertices = primal.mesh_vertices;
+  dual.source = primal.source;
+  dual.simplification = primal.simplification;
+  std::vector<int> dual_node(primal.nodes.size(), -1);
+  std::vector<int> saddle_patch(primal.nodes.size(), -1);
+  int saddles = 0;
+  for (std::size_t n = 0; n < primal.nodes.size(); ++n) {
+    if (primal.nodes[n].type == NodeType::Saddle) {
+      saddle_patch[n] = saddles++;
+      continue;
+    }
+    dual_node[n] = static_cast<int>(dual.nodes.size());
+    dual.nodes.push_back(primal.nodes[n]);
+  }
+
+  // Patches around each saddle, counter-clockwise: corner k of a primal patch
+  // spans from its leaving arc arcs[k] to its arriving arc arcs[k-1]; the next
+  // patch counter-clockwise leaves along that arriving arc.
+  std::vector<Patch> rotated(np);
+  for (int p = 0; p < np; ++p) rotated[p] = starting_at_min(primal, primal.patches[p]);
+  struct Corner {
+    int patch, leaving, arriving;
+  };
+  std::vector<std::vector<Corner>> corners(primal.nodes.size());
+  for (int p = 0; p < np; ++p)
+    for (int k : {1, 3}) corners[rotated[p].nodes[k]].push_back({p, rotated[p].arcs[k], rotated[p].arcs[k - 1]});
+  dual.patches.assign(saddles, Patch{});
+  for (std::size_t s = 0; s < primal.nodes.size(); ++s) {
+    if (saddle_patch[s] < 0) continue;
+    const auto& list = corners[s];
+    if (list.size() != 4) throw InputError("primal complex: saddle " + std::to_string(s) + " is not a simple saddle");
+    Patch& q = dual.patches[saddle_patch[s]];
+    int at = 0;
+    for (int i = 0; i < 4; ++i) {
+      const Corner& corner = list[at];
+      const Arc& leaving = primal.arcs[corner.leaving];
+      const int extremum = leaving.nodes[0] == static_cast<int>(s) ? leaving.nodes[1] : leaving.nodes[0];
+      q.nodes[i] = dual_node[extremum];
+      q.arcs[i] = corner.patch;  // the diagonal of that primal patch
+      at = static_cast<int>(std::find_if(list.begin(), list.end(), [&](const Corner& c) { return c.leaving == corner.arriving; }) -
+                            list.begin());
+      if (at == 4) throw InputError("primal complex: the patches around saddle " + std::to_string(s) + " do not close up");
+    }
+  }
+
+  // Diagonals and the split of every primal patch between its two saddles.
+  std::vector<std::vector<int>> owned(np);
+  for (int v = 0; v < nv; ++v)
+    if (primal.vertex_patch[v] >= 0) owned[primal.vertex_patch[v]].push_back(v);
+  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
+  std::vector<int> previous(nv, -1), touched, label(nv, -1);
+  std::vector<char> allowed(nv, 0), on_diagonal(nv, 0);
+  dual.arcs.resize(np);
+  dual.vertex_patch.assign(nv, -1);
+  for (int p = 0; p < np; ++p) {
+    const Patch& r = rotated[p];
+    const int from = primal.nodes[r.nodes[0]].vertex, to = primal.nodes[r.nodes[2]].vertex;
+    for (int v : owned[p]) allowed[v] = 1;
+    allowed[from] = allowed[to] = 1;
+    std::vector<int> path = shortest_path(mesh, from, to, allowed, distance, previous, touched);
+    if (path.empty()) {
+      for (int a : r.arcs)
+        for (int v : primal.arcs[a].path) allowed[v] = 1;
+      path = shortest_path(mesh, from, to, allowed, distance, previous, touched);
+      for (int a : r.arcs)
+        for (int v : primal.arcs[a].path) allowed[v] = 0;
+      for (int v : owned[p]) allowed[v] = 1;
+      allowed[from] = allowed[to] = 1;
+    }
+    if (path.empty()) throw std::logic_error("no diagonal in primal patch " + std::to_string(p));
+    dual.arcs[p].nodes = {dual_node[r.nodes[0]], dual_node[r.nodes[2]]};
+    dual.arcs[p].path = path;
+
+    // Flood the owned vertices from the two saddle sides, blocked by the diagonal.
+    const int side[2] = {saddle_patch[r.nodes[1]], saddle_patch[r.nodes[3]]};
+    for (int v : path) on_diagonal[v] = 1;
+    std::deque<int> queue;
+    for (int k = 0; k < 2; ++k)
+      for (int a : {r.arcs[2 * k], r.arcs[2 * k + 1]}) {
+        const auto& arc_path = primal.arcs[a].path;
+        for (std::size_t i = 0; i < arc_path.size(); ++i) {
+          const int v = arc_path[i];
+          if (v == from || v == to) continue;
+          auto seed = [&](int u) {
+            if (allowed[u] && !on_diagonal[u] && u != from && u != to && label[u] < 0) {
+              label[u] = side[k];
+              queue.push_back(u);
+            }
+          };
+          seed(v);
+          for (int h : mesh.outgoing_halfedges(v)) seed(mesh.head(h));
+        }
+      }
+    while (!queue.empty()) {
+      const int v = queue.front();
+      queue.pop_front();
+      for (int h : mesh.outgoing_halfedges(v)) {
+        const int u = mesh.head(h);
+        if (allowed[u] && !on_diagonal[u] && u != from && u != to && label[u] < 0) {
+          label[u] = label[v];
+          queue.push_back(u);
+        }
+      }
+    }
+    for (int v : owned[p]) dual.vertex_patch[v] = label[v] >= 0 ? label[v] : side[0];
+    for (int v : owned[p]) label[v] = -1;
+    for (int v : path) on_diagonal[v] = 0;
+    for (int v : owned[p]) allowed[v] = 0;
+    allowed[from] = allowed[to] = 0;
+  }
+  for (std::size_t n = 0; n < primal.nodes.size(); ++n) {
+    const int v = primal.nodes[n].vertex;
+    if (primal.nodes[n].type == NodeType::Saddle && dual.vertex_patch[v] < 0) dual.vertex_patch[v] = saddle_patch[n];
+  }
+  for (std::size_t n = 0; n < primal.nodes.size(); ++n)
+    if (primal.nodes[n].type != NodeType::Saddle) dual.vertex_patch[primal.nodes[n].vertex] = -1;
+  try {
+    validate_complex(mesh, dual, "quasi-dual complex");
+  } catch (const InputError& e) {
+    throw std::logic_error(std::string("internal error: ") + e.what());
+  }
+  return dual;
+}
+
+}  // namespace ssq::complex
