@@ -1,0 +1,478 @@
+#include "ssq/param/atlas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <unordered_map>
+
+#include "ssq/util/errors.h"
+
+namespace ssq::param {
+namespace {
+
+using mesh::TriMesh;
+
+// An arc passing along a mesh edge: which arc, which step of its path, and
+// whether it runs along the edge's canonical half-edge.
+struct ArcOnEdge {
+  int arc = -1;
+  int step = -1;  // the edge is (path[step], path[step+1])
+  bool along = true;
+};
+
+int find_halfedge(const TriMesh& mesh, int from, int to) {
+  for (int h : mesh.outgoing_halfedges(from))
+    if (mesh.head(h) == to) return h;
+  return -1;
+}
+
+// Position of `to` counter-clockwise around v, counted from `from`.
+int ccw_offset(const TriMesh& mesh, int v, int from, int to) {
+  const std::vector<int> ring = mesh.one_ring(v);
+  const int n = static_cast<int>(ring.size());
+  int i_from = -1, i_to = -1;
+  for (int i = 0; i < n; ++i) {
+    if (ring[i] == from) i_from = i;
+    if (ring[i] == to) i_to = i;
+  }
+  return ((i_to - i_from) % n + n) % n;
+}
+
+double corner_angle(const TriMesh& mesh, int h) {
+  const Eigen::Vector3d p = mesh.position(mesh.tail(h));
+  const Eigen::Vector3d a = mesh.position(mesh.head(h)) - p, b = mesh.position(mesh.opposite(h)) - p;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+bool same(const Transition& a, const Transition& b) {
+  return a.rotation == b.rotation && (a.translation - b.translation).norm() < 1e-6;
+}
+
+// Builds the lateral order of merged arcs and everything that follows from it.
+class Builder {
+ public:
+  Builder(const TriMesh& mesh, const complex::Complex& c, const std::string& source)
+      : mesh_(mesh), c_(c), source_(source) {}
+
+  std::string where(int v) const { return source_ + ": at mesh vertex " + std::to_string(v) + ": "; }
+
+  void index_arcs() {
+    edge_arcs.assign(mesh_.num_edges(), {});
+    for (int a = 0; a < static_cast<int>(c_.arcs.size()); ++a) {
+      const auto& path = c_.arcs[a].path;
+      for (int i = 0; i + 1 < static_cast<int>(path.size()); ++i) {
+        const int h = find_halfedge(mesh_, path[i], path[i + 1]);
+        if (h < 0) throw InputError(source_ + ": arc " + std::to_string(a) + " is not a chain of mesh edges");
+        const int e = mesh_.edge(h);
+        for (const ArcOnEdge& other : edge_arcs[e])
+          if (other.arc == a) throw InputError(source_ + ": arc " + std::to_string(a) + " uses a mesh edge twice");
+        edge_arcs[e].push_back({a, i, mesh_.edge_halfedge(e) == h});
+      }
+    }
+  }
+
+  // Which patch sides use each arc: left = the side running along the arc (its
+  // patch lies left of the path), right = the side running against it.
+  void glue_sides(std::vector<PatchSide>& sides) {
+    const int num_arcs = static_cast<int>(c_.arcs.size());
+    left.assign(num_arcs, {-1, -1});
+    right.assign(num_arcs, {-1, -1});
+    sides.assign(4 * c_.patches.size(), {});
+    for (int p = 0; p < static_cast<int>(c_.patches.size()); ++p)
+      for (int k = 0; k < 4; ++k) {
+        const auto& patch = c_.patches[p];
+        const int a = patch.arcs[k];
+        if (a < 0 || a >= num_arcs) throw InputError(source_ + ": patch " + std::to_string(p) + " names a missing arc");
+        const auto& arc = c_.arcs[a];
+        const bool fits_forward = patch.nodes[k] == arc.nodes[0] && patch.nodes[(k + 1) % 4] == arc.nodes[1];
+        const bool fits_backward = patch.nodes[k] == arc.nodes[1] && patch.nodes[(k + 1) % 4] == arc.nodes[0];
+        bool forward;
+        if (fits_forward && fits_backward) forward = left[a].first < 0;
+        else if (fits_forward || fits_backward) forward = fits_forward;
+        else throw InputError(source_ + ": side " + std::to_string(k) + " of patch " + std::to_string(p) +
+                              " does not join the nodes of its arc");
+        auto& slot = forward ? left[a] : right[a];
+        if (slot.first >= 0)
+          throw InputError(source_ + ": arc " + std::to_string(a) + " is used twice in the same direction");
+        slot = {p, k};
+        sides[4 * p + k].forward = forward;
+      }
+    for (int a = 0; a < num_arcs; ++a) {
+      if (left[a].first < 0 || right[a].first < 0)
+        throw InputError(source_ + ": arc " + std::to_string(a) + " is not a side of two patches");
+      PatchSide& l = sides[4 * left[a].first + left[a].second];
+      PatchSide& r = sides[4 * right[a].first + right[a].second];
+      l.neighbour = right[a].first;
+      l.neighbour_side = right[a].second;
+      l.to_this = side_transition(left[a].second, right[a].second);
+      r.neighbour = left[a].first;
+      r.neighbour_side = left[a].second;
+      r.to_this = l.to_this.inverse();
+    }
+  }
+
+  // Arc-ends around node vertices in counter-clockwise order, from the
+  // patches: at corner k of a patch, the end of side k comes right before
+  // (clockwise of) the end of side k−1. End id = 2·arc + (0 start, 1 end).
+  void order_arc_ends(const std::vector<PatchSide>& sides) {
+    for (int p = 0; p < static_cast<int>(c_.patches.size()); ++p)
+      for (int k = 0; k < 4; ++k) {
+        const int out_arc = c_.patches[p].arcs[k], in_arc = c_.patches[p].arcs[(k + 3) % 4];
+        const int out_end = 2 * out_arc + (sides[4 * p + k].forward ? 0 : 1);
+        const int in_end = 2 * in_arc + (sides[4 * p + (k + 3) % 4].forward ? 1 : 0);
+        succ[out_end] = in_end;
+        pred[in_end] = out_end;
+      }
+  }
+
+  int end_edge(int end) const {
+    const auto& path = c_.arcs[end / 2].path;
+    const int n = static_cast<int>(path.size());
+    const int a = end % 2 == 0 ? path[0] : path[n - 1], b = end % 2 == 0 ? path[1] : path[n - 2];
+    return mesh_.edge(find_halfedge(mesh_, a, b));
+  }
+
+  // Whether arc-end x comes before y counter-clockwise within the block of ends
+  // leaving their node along the same edge.
+  bool end_before(int x, int y) const {
+    const int edge = end_edge(x);
+    auto in_block = [&](int e) { return end_edge(e) == edge; };
+    int start = x;
+    for (int guard = 0; guard < 4 * static_cast<int>(c_.arcs.size()) + 4; ++guard) {
+      auto it = pred.find(start);
+      if (it == pred.end() || !in_block(it->second)) break;
+      if (it->second == x) {  // the whole cycle leaves along one edge: start anywhere fixed
+        start = x;
+        for (int e = succ.at(x); e != x; e = succ.at(e)) start = std::min(start, e);
+        break;
+      }
+      start = it->second;
+    }
+    int e = start;
+    for (int guard = 0; guard < 4 * static_cast<int>(c_.arcs.size()) + 4; ++guard) {
+      if (e == x) return true;
+      if (e == y) return false;
+      auto it = succ.find(e);
+      if (it == succ.end()) break;
+      e = it->second;
+    }
+    return x < y;
+  }
+
+  // +1: A is right of B looking along (u → v), −1: left, 0: cannot tell
+  // walking this way. pa/pb: index of v in each path, da/db: step direction.
+  int decide(int a, int b, int u, int v, int pa, int da, int pb, int db) const {
+    const auto& A = c_.arcs[a].path;
+    const auto& B = c_.arcs[b].path;
+    const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
+    for (int guard = 0; guard < na + nb; ++guard) {
+      const int xa = pa + da >= 0 && pa + da < na ? A[pa + da] : -1;
+      const int xb = pb + db >= 0 && pb + db < nb ? B[pb + db] : -1;
+      if (xa >= 0 && xb >= 0 && xa != xb)
+        return ccw_offset(mesh_, v, u, xa) < ccw_offset(mesh_, v, u, xb) ? +1 : -1;
+      if (xa < 0 && xb < 0) {
+        // Both end at this node vertex: the patches' cyclic order decides.
+        // Counter-clockwise around v the left one (seen walking in) comes first.
+        const int end_a = 2 * a + (da > 0 ? 1 : 0), end_b = 2 * b + (db > 0 ? 1 : 0);
+        return end_before(end_a, end_b) ? -1 : +1;
+      }
+      if (xa < 0 || xb < 0) return 0;
+      u = v;
+      v = xa;
+      pa += da;
+      pb += db;
+    }
+    return 0;
+  }
+
+  bool right_of(const ArcOnEdge& A, const ArcOnEdge& B, int h) const {
+    const int t = mesh_.tail(h), hd = mesh_.head(h);
+    // Forward (towards head(h)).
+    int r = decide(A.arc, B.arc, t, hd, A.along ? A.step + 1 : A.step, A.along ? 1 : -1,
+                   B.along ? B.step + 1 : B.step, B.along ? 1 : -1);
+    if (r != 0) return r > 0;
+    // Backward (towards tail(h)): right and left swap.
+    r = decide(A.arc, B.arc, hd, t, A.along ? A.step : A.step + 1, A.along ? -1 : 1, B.along ? B.step : B.step + 1,
+               B.along ? -1 : 1);
+    if (r != 0) return r < 0;
+    return A.arc < B.arc;
+  }
+
+  void sort_edges() {
+    for (int e = 0; e < mesh_.num_edges(); ++e) {
+      auto& list = edge_arcs[e];
+      if (list.size() < 2) continue;
+      const int h = mesh_.edge_halfedge(e);
+      std::sort(list.begin(), list.end(), [&](const ArcOnEdge& x, const ArcOnEdge& y) {
+        return x.arc != y.arc && right_of(x, y, h);
+      });
+    }
+  }
+
+  // Patch on the left / right of arc entry x relative to the canonical half-edge.
+  std::pair<int, int> left_of(const ArcOnEdge& x) const { return x.along ? left[x.arc] : right[x.arc]; }
+  std::pair<int, int> right_of_entry(const ArcOnEdge& x) const { return x.along ? right[x.arc] : left[x.arc]; }
+
+  const TriMesh& mesh_;
+  const complex::Complex& c_;
+  const std::string& source_;
+  std::vector<std::vector<ArcOnEdge>> edge_arcs;
+  std::vector<std::pair<int, int>> left, right;  // (patch, side) per arc
+  std::unordered_map<int, int> succ, pred;
+};
+
+}  // namespace
+
+Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source)
+    : mesh_(&mesh), complex_(complex) {
+  if (!mesh.is_closed()) throw InputError(source + ": the parameterization needs a closed mesh");
+  if (complex.patches.empty()) throw InputError(source + ": the complex has no patches");
+  const int nv = mesh.num_vertices(), nf = mesh.num_faces(), nh = mesh.num_halfedges();
+  Builder b(mesh, complex_, source);
+  b.index_arcs();
+  b.glue_sides(sides_);
+  b.order_arc_ends(sides_);
+  b.sort_edges();
+
+  // Face frames from the arcs, then flood fill across arc-free edges.
+  face_patch_.assign(nf, -1);
+  edge_transition_.assign(nh, Transition{});
+  merged_chain_.assign(mesh.num_edges(), {});
+  auto label = [&](int f, int p, int e) {
+    if (face_patch_[f] >= 0 && face_patch_[f] != p)
+      throw InputError(b.where(mesh.tail(mesh.edge_halfedge(e))) + "arcs and patches disagree about face " +
+                       std::to_string(f));
+    face_patch_[f] = p;
+  };
+  for (int e = 0; e < mesh.num_edges(); ++e) {
+    const auto& list = b.edge_arcs[e];
+    if (list.empty()) continue;
+    const int h = mesh.edge_halfedge(e), t = mesh.twin(h);
+    Transition across;  // face(t) frame → current
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (i + 1 < list.size() && b.left_of(list[i]).first != b.right_of_entry(list[i + 1]).first)
+        throw InputError(b.where(mesh.tail(h)) + "merged arcs " + std::to_string(list[i].arc) + " and " +
+                         std::to_string(list[i + 1].arc) + " do not bound a common patch");
+      const auto [lp, ls] = b.left[list[i].arc];
+      const Transition cross = sides_[4 * lp + ls].to_this;  // right of arc → left of arc
+      across = (list[i].along ? cross : cross.inverse()) * across;
+      if (i + 1 < list.size()) merged_chain_[e].push_back({b.left_of(list[i]).first, across});
+    }
+    label(TriMesh::face(t), b.right_of_entry(list.front()).first, e);
+    label(TriMesh::face(h), b.left_of(list.back()).first, e);
+    edge_transition_[h] = across;
+    edge_transition_[t] = across.inverse();
+  }
+  {
+    std::vector<int> queue;
+    for (int f = 0; f < nf; ++f)
+      if (face_patch_[f] >= 0) queue.push_back(f);
+    for (std::size_t qi = 0; qi < queue.size(); ++qi) {
+      const int f = queue[qi];
+      for (int k = 0; k < 3; ++k) {
+        const int h = 3 * f + k;
+        if (!b.edge_arcs[mesh.edge(h)].empty()) continue;
+        const int g = TriMesh::face(mesh.twin(h));
+        if (face_patch_[g] < 0) {
+          face_patch_[g] = face_patch_[f];
+          queue.push_back(g);
+        } else if (face_patch_[g] != face_patch_[f]) {
+          throw InputError(b.where(mesh.tail(h)) + "patches " + std::to_string(face_patch_[f]) + " and " +
+                           std::to_string(face_patch_[g]) + " touch without an arc between them");
+        }
+      }
+    }
+    for (int f = 0; f < nf; ++f)
+      if (face_patch_[f] < 0) throw InputError(source + ": face " + std::to_string(f) + " lies in no patch");
+  }
+
+  // Node vertices and their corner points.
+  vertex_patch_.assign(nv, 0);
+  for (const auto& node : complex_.nodes) vertex_patch_[node.vertex] = -1;
+  gauge_.assign(nh, Transition{});
+  corner_point_.assign(nh, Eigen::Vector2d::Zero());
+  corner_node_.assign(nh, -1);
+  for (int c = 0; c < nh; ++c) {
+    const int n = mesh.tail(c);
+    if (vertex_patch_[n] >= 0) continue;
+    // Rotate clockwise from this face to the first edge carrying an arc that
+    // ends at n; the leftmost such arc (seen from n) bounds this face's corner.
+    Transition to_face;  // frame of face(x) → frame of face(c)
+    int x = c, found_arc = -1;
+    for (int guard = 0; guard < mesh.valence(n) && found_arc < 0; ++guard) {
+      const auto& list = b.edge_arcs[mesh.edge(x)];
+      const bool canonical = mesh.edge_halfedge(mesh.edge(x)) == x;
+      const int m = static_cast<int>(list.size());
+      for (int i = 0; i < m && found_arc < 0; ++i) {
+        const ArcOnEdge& entry = list[canonical ? m - 1 - i : i];  // leftmost first, seen along x
+        const auto& path = complex_.arcs[entry.arc].path;
+        const bool starts = path.front() == n && path[1] == mesh.head(x);
+        const bool ends = path.back() == n && path[path.size() - 2] == mesh.head(x);
+        if (starts || ends) {
+          found_arc = entry.arc;
+          const auto [p, k] = starts ? b.left[entry.arc] : b.right[entry.arc];
+          if (face_patch_[TriMesh::face(x)] != p)
+            throw InputError(b.where(n) + "the patches around this node do not match its arcs");
+          corner_point_[c] = to_face.apply(square_corner(k));
+          corner_node_[c] = complex_.arcs[entry.arc].nodes[starts ? 0 : 1];
+        }
+      }
+      if (found_arc >= 0) break;
+      const int t = mesh.twin(x);
+      // Crossing from face(x) into face(t): frame face(t) → face(x) is edge_transition_[x].
+      to_face = to_face * edge_transition_[x];
+      x = TriMesh::next(t);
+    }
+    if (found_arc < 0) throw InputError(b.where(n) + "a node vertex without arcs");
+  }
+
+  // Regular vertices: own chart = the frame of the face of the patch with the
+  // largest angle share (the complex's ownership rule), gauges around the fan.
+  uv_.assign(nv, Eigen::Vector2d::Zero());
+  for (int v = 0; v < nv; ++v) {
+    if (vertex_patch_[v] < 0) continue;
+    const std::vector<int> fan = mesh.outgoing_halfedges(v);
+    std::map<int, double> share;
+    for (int h : fan) share[face_patch_[TriMesh::face(h)]] += corner_angle(mesh, h);
+    int best_patch = -1;
+    double best_share = -1;
+    for (const auto& [p, s] : share)
+      if (s > best_share + 1e-12) best_patch = p, best_share = s;
+    int start = 0;
+    double best_angle = -1;
+    for (int i = 0; i < static_cast<int>(fan.size()); ++i)
+      if (face_patch_[TriMesh::face(fan[i])] == best_patch && corner_angle(mesh, fan[i]) > best_angle)
+        start = i, best_angle = corner_angle(mesh, fan[i]);
+    vertex_patch_[v] = best_patch;
+    const int d = static_cast<int>(fan.size());
+    gauge_[fan[start]] = Transition{};
+    for (int i = 1; i <= d; ++i) {
+      const int h = fan[(start + i) % d], prev_h = fan[(start + i - 1) % d];
+      const Transition g = edge_transition_[h] * gauge_[prev_h];
+      if (i == d) {
+        if (!same(g, gauge_[h]))
+          throw InputError(b.where(v) + "the charts do not close around this vertex (an arc ends or crosses here)");
+      } else {
+        gauge_[h] = g;
+      }
+    }
+  }
+}
+
+Transition Atlas::transition(int h) const {
+  return gauge_[h].inverse() * gauge_[TriMesh::next(h)];
+}
+
+Eigen::Vector2d Atlas::node_point(int h) const {
+  return gauge_[h].inverse().apply(corner_point_[TriMesh::next(h)]);
+}
+
+std::array<Eigen::Vector2d, 3> Atlas::face_uv(int f) const {
+  std::array<Eigen::Vector2d, 3> q;
+  for (int k = 0; k < 3; ++k) {
+    const int c = 3 * f + k, v = mesh_->tail(c);
+    q[k] = vertex_patch_[v] < 0 ? corner_point_[c] : gauge_[c].apply(uv_[v]);
+  }
+  return q;
+}
+
+std::array<Eigen::Vector2d, 3> Atlas::face_uv_in_vertex_chart(int f, int k) const {
+  auto q = face_uv(f);
+  const Transition to_vertex = gauge_[3 * f + k].inverse();
+  for (auto& x : q) x = to_vertex.apply(x);
+  return q;
+}
+
+void Atlas::change_chart(int v, int patch, const Transition& S) {
+  uv_[v] = S.apply(uv_[v]);
+  const Transition S_inv = S.inverse();
+  for (int h : mesh_->outgoing_halfedges(v)) gauge_[h] = gauge_[h] * S_inv;
+  vertex_patch_[v] = patch;
+}
+
+std::vector<std::pair<int, Transition>> Atlas::candidate_charts(int v) const {
+  std::vector<std::pair<int, Transition>> out;
+  for (int h : mesh_->outgoing_halfedges(v)) {
+    const int j = mesh_->head(h);
+    if (vertex_patch_[j] >= 0) out.push_back({vertex_patch_[j], transition(h).inverse()});
+    out.push_back({face_patch_[TriMesh::face(h)], gauge_[h]});
+    const int e = mesh_->edge(h);
+    if (merged_chain_[e].empty()) continue;
+    // The chain is relative to the face right of the canonical half-edge.
+    const int canonical = mesh_->edge_halfedge(e), right_face_h = mesh_->twin(canonical);
+    const int corner = mesh_->tail(right_face_h) == v ? right_face_h : TriMesh::next(right_face_h);
+    for (const auto& [p, X] : merged_chain_[e]) out.push_back({p, X * gauge_[corner]});
+  }
+  return out;
+}
+
+int Atlas::swap_out_of_range() {
+  int swaps = 0;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int v = 0; v < mesh_->num_vertices(); ++v) {
+      if (vertex_patch_[v] < 0 || in_unit_square(uv_[v], 1e-9)) continue;
+      // Among the charts where v is in range, the one where it is deepest inside.
+      double best_depth = -1;
+      int best_patch = -1;
+      Transition best;
+      for (const auto& [p, S] : candidate_charts(v)) {
+        const Eigen::Vector2d x = S.apply(uv_[v]);
+        if (!in_unit_square(x)) continue;
+        const double depth = std::min({x.x(), x.y(), 1 - x.x(), 1 - x.y()});
+        if (depth > best_depth) best_depth = depth, best_patch = p, best = S;
+      }
+      if (best_patch < 0) continue;
+      change_chart(v, best_patch, best);
+      ++swaps;
+      changed = true;
+    }
+  }
+  return swaps;
+}
+
+Eigen::Vector2d Atlas::node_point_from(int v, int n) const {
+  const int h = find_halfedge(*mesh_, v, n);
+  return node_point(h);
+}
+
+bool Atlas::move_node(int from, int to) {
+  if (vertex_patch_[from] >= 0 || vertex_patch_[to] < 0) return false;
+  const int h_from_to = find_halfedge(*mesh_, from, to);
+  if (h_from_to < 0) return false;
+  const std::vector<int> fan = mesh_->outgoing_halfedges(from);
+  int node = -1;
+  for (int h : fan) {
+    if (node >= 0 && corner_node_[h] != node) return false;  // several nodes share this vertex
+    node = corner_node_[h];
+    if (mesh_->head(h) != to && vertex_patch_[mesh_->head(h)] < 0) return false;
+  }
+  // The node's corner in `to`'s chart becomes its point in every face around `to`.
+  const Eigen::Vector2d corner = node_point_from(to, from);
+  const Eigen::Vector2d from_position = corner_point_[h_from_to];
+  for (int h : mesh_->outgoing_halfedges(to)) {
+    corner_point_[h] = gauge_[h].apply(corner);
+    corner_node_[h] = node;
+  }
+  vertex_patch_[to] = -1;
+  // `from` takes the frame of the face it shares with `to` across h_from_to and
+  // is re-gauged counter-clockwise around its fan, through its regular neighbours.
+  const int d = static_cast<int>(fan.size());
+  int start = 0;
+  while (fan[start] != h_from_to) ++start;
+  gauge_[h_from_to] = Transition{};
+  for (int i = 1; i < d; ++i) {
+    const int h = fan[(start + i) % d], prev_h = fan[(start + i - 1) % d];
+    // Neighbour k = head(h) is shared with the previous face through corner prev(prev_h).
+    gauge_[h] = gauge_[TriMesh::next(h)] * gauge_[TriMesh::prev(prev_h)].inverse() * gauge_[prev_h];
+  }
+  for (int h : fan) corner_node_[h] = -1;
+  vertex_patch_[from] = face_patch_[TriMesh::face(h_from_to)];
+  uv_[from] = from_position;
+  complex_.nodes[node].vertex = to;
+  return true;
+}
+
+}  // namespace ssq::param

@@ -1,0 +1,103 @@
+#pragma once
+// Globally smooth parameterization (§5.1, Eqs. 6–7) and iterative relaxation
+// of the complex (§5.2): solve, swap out-of-range vertices across patch
+// boundaries, relocate nodes, until nothing improves.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "ssq/complex/complex.h"
+#include "ssq/mesh/tri_mesh.h"
+#include "ssq/param/atlas.h"
+#include "ssq/param/chart_locator.h"
+
+namespace ssq::param {
+
+// Edge weights of Eq. 6, normalised per vertex to sum to 1. Cotangent weights
+// (Eq. 2) where they are all positive; a vertex with a non-positive cotangent
+// weight (obtuse or sliver triangles, which can fold the map) uses mean-value
+// weights (Floater 2003), which are always positive, for its whole row.
+struct EdgeWeights {
+  std::vector<double> weight;       // per half-edge h = i→j: w̄_ij
+  int mean_value_vertices = 0;      // rows that fell back to mean-value weights
+};
+EdgeWeights harmonic_weights(const mesh::TriMesh& mesh);
+
+// Parametric distortion of the chart maps, per triangle J = d(s,t)/d(surface):
+// d = σ1/σ2 + σ2/σ1 with σ1 ≥ σ2 its singular values (2 for a conformal map);
+// a flipped (det J ≤ 0) or degenerate triangle counts as kDistortionCap, and
+// d is capped there. The measure is the area-weighted mean of d over all
+// triangles; lower is better.
+constexpr double kDistortionCap = 100.0;
+struct Distortion {
+  double mean = 0;     // area-weighted mean of d
+  double max = 0;      // largest d
+  int flipped = 0;     // triangles with det J ≤ 0 in their chart
+};
+Distortion measure_distortion(const Atlas& atlas);
+
+// Solves Eq. 7 for the coordinates of every regular vertex in its own chart
+// with UMFPACK (the system is not symmetric). The symbolic analysis is kept
+// and reused while the sparsity pattern (the set of regular vertices) holds.
+class ParamSolver {
+ public:
+  ParamSolver();
+  ~ParamSolver();
+  ParamSolver(const ParamSolver&) = delete;
+  ParamSolver& operator=(const ParamSolver&) = delete;
+  // \throw NumericalError when the matrix is singular.
+  void solve(Atlas& atlas, const EdgeWeights& weights);
+  bool last_reused_pattern() const { return reused_; }
+  double last_seconds() const { return seconds_; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  bool reused_ = false;
+  double seconds_ = 0;
+};
+
+// The face charts for point location: each face in the chart of its first
+// regular vertex (so that faces follow their vertices' patches after swaps).
+FaceCharts face_charts(const Atlas& atlas);
+std::vector<SideGluing> side_gluings(const Atlas& atlas);
+
+// Traces every arc's parametric boundary (the side of its left patch's square)
+// over the mesh and snaps it to a chain of mesh edges between its nodes'
+// vertices. Returns one path per arc.
+std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator& locator);
+// Mesh edges used by more than one of the paths (merged paths).
+int count_merged_edges(const mesh::TriMesh& mesh, const std::vector<std::vector<int>>& paths);
+
+struct IterationRecord {
+  int iteration = 0;
+  Distortion distortion;
+  int swaps = 0;
+  int relocations = 0;      // node moves (by one mesh edge each)
+  int refinements = 0;
+  int merged_edges = 0;
+  double solve_seconds = 0;
+  bool reused_symbolic = false;
+};
+
+struct RelaxOptions {
+  int max_iterations = 30;
+  bool relocate = true;
+};
+
+struct RelaxResult {
+  std::unique_ptr<Atlas> atlas;            // final charts and coordinates
+  complex::Complex relaxed;                // nodes moved, arcs re-traced
+  std::vector<IterationRecord> iterations;
+  Distortion distortion;                   // of the returned parameterization
+  int merged_edges = 0;                    // of the re-traced arcs
+  int mean_value_vertices = 0;
+  bool converged = false;                  // stopped because nothing improved
+  int unknowns = 0;
+};
+
+// \pre mesh closed; complex valid for mesh.
+// \throw InputError for an inconsistent complex, NumericalError for a singular system.
+RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, const RelaxOptions& options = {});
+
+}  // namespace ssq::param

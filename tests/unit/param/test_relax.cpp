@@ -1,0 +1,51 @@
+#include <catch2/catch.hpp>
+
+#include "param/grid_complex.h"
+#include "ssq/mesh/generate.h"
+#include "ssq/param/relax.h"
+#include "ssq/param/transition.h"
+
+using namespace ssq;
+
+TEST_CASE("transitions compose, invert and glue squares as in Eq. 5", "[param]") {
+  // α's side 1 (s = 1) glued to β's side 3 (s = 0): β lies to the right, φ_βα adds 1 to s.
+  const param::Transition T = param::side_transition(1, 3);
+  CHECK(T.rotation == 0);
+  CHECK((T.apply({0.25, 0.5}) - Eigen::Vector2d(1.25, 0.5)).norm() < 1e-12);
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      const param::Transition S = param::side_transition(a, b);
+      // β's side b runs backwards onto α's side a.
+      CHECK((S.apply(param::square_corner(b + 1)) - param::square_corner(a)).norm() < 1e-12);
+      CHECK((S.apply(param::square_corner(b)) - param::square_corner(a + 1)).norm() < 1e-12);
+      // β's square lies outside α's: its centre maps outside the unit square.
+      CHECK_FALSE(param::in_unit_square(S.apply({0.5, 0.5})));
+      CHECK((S * S.inverse()).is_identity());
+    }
+}
+
+TEST_CASE("a regular torus complex parameterizes without distortion of orientation", "[param]") {
+  const auto mesh = mesh::make_torus(40, 40);
+  const auto complex = test::torus_grid_complex(mesh, 40, 10);
+  const auto result = param::relax(mesh, complex);
+  CHECK(result.distortion.flipped == 0);
+  CHECK(result.merged_edges == 0);
+  CHECK(result.distortion.mean < 3.0);  // the inner ring's patches are far from square
+  // Every regular vertex lies in its own patch's square.
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (!result.atlas->is_node_vertex(v)) CHECK(param::in_unit_square(result.atlas->uv(v), 1e-9));
+}
+
+TEST_CASE("merged paths are gone after relaxation and the charts are bijective", "[param]") {
+  const auto mesh = mesh::make_torus(40, 40);
+  const auto complex = test::torus_grid_complex(mesh, 40, 10, true);
+  // The input really has merged paths: two arcs share the first two edges.
+  std::vector<std::vector<int>> input_paths;
+  for (const auto& a : complex.arcs) input_paths.push_back(a.path);
+  REQUIRE(param::count_merged_edges(mesh, input_paths) == 2);
+  const auto result = param::relax(mesh, complex);
+  CHECK(result.merged_edges == 0);
+  CHECK(result.distortion.flipped == 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (!result.atlas->is_node_vertex(v)) CHECK(param::in_unit_square(result.atlas->uv(v), 1e-9));
+}
