@@ -1,5 +1,6 @@
 #include "ssq/render/camera.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>

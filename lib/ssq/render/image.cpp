@@ -87,15 +87,10 @@ Color parse_color(const std::string& text) {
   throw UsageError("colour '" + text + "' is not white, black, grey, transparent, #rrggbb or #rrggbbaa");
 }
 
-Image::Image(int width, int height, const Color& fill) : width_(width), height_(height) {
-  pixels_.resize(4 * static_cast<std::size_t>(width) * height);
-  for (std::size_t i = 0; i < pixels_.size(); i += 4) {
-    pixels_[i] = fill.r * fill.a;
-    pixels_[i + 1] = fill.g * fill.a;
-    pixels_[i + 2] = fill.b * fill.a;
-    pixels_[i + 3] = fill.a;
-  }
-}
+Image::Image(int width, int height, const Color& fill)
+    : width_(width),
+      height_(height),
+      pixels_(static_cast<std::size_t>(width) * height, {fill.r * fill.a, fill.g * fill.a, fill.b * fill.a, fill.a}) {}
 
 Color Image::color(int x, int y) const {
   const float* p = at(x, y);
@@ -148,8 +143,8 @@ Image Image::downsampled(int factor) const {
 }
 
 bool Image::opaque() const {
-  for (std::size_t i = 3; i < pixels_.size(); i += 4)
-    if (pixels_[i] < 1.0f - 0.5f / 255.0f) return false;
+  for (const auto& p : pixels_)
+    if (p[3] < 1.0f - 0.5f / 255.0f) return false;
   return true;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Colours, an RGBA image and its PNG encoding. Everything here is
 // deterministic: the same pixels always give the same bytes.
-#include <cstdint>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,8 +30,8 @@ class Image {
   int width() const { return width_; }
   int height() const { return height_; }
   // Premultiplied RGBA of pixel (x, y).
-  float* at(int x, int y) { return &pixels_[4 * (static_cast<std::size_t>(y) * width_ + x)]; }
-  const float* at(int x, int y) const { return &pixels_[4 * (static_cast<std::size_t>(y) * width_ + x)]; }
+  float* at(int x, int y) { return pixels_[static_cast<std::size_t>(y) * width_ + x].data(); }
+  const float* at(int x, int y) const { return pixels_[static_cast<std::size_t>(y) * width_ + x].data(); }
   // The non-premultiplied colour of pixel (x, y).
   Color color(int x, int y) const;
   // Composites `c` with coverage `alpha` ∈ [0, 1] over pixel (x, y).
@@ -47,7 +47,7 @@ class Image {
 
  private:
   int width_ = 0, height_ = 0;
-  std::vector<float> pixels_;
+  std::vector<std::array<float, 4>> pixels_;
 };
 
 // 8-bit PNG bytes: RGB when the image is opaque, RGBA otherwise. No time, text or gamma chunks, fixed compression

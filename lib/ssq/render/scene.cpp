@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <cstdint>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/mesh/prepare.h"
@@ -24,9 +24,8 @@ const Color kBackTint{1.0f, 0.72f, 0.45f, 1};
 Color scaled(const Color& c, float k) { return {c.r * k, c.g * k, c.b * k, c.a}; }
 Color modulate(const Color& c, const Color& k) { return {c.r * k.r, c.g * k.g, c.b * k.b, c.a}; }
 
-// Everything the per-sample shader needs for one view, precomputed per vertex and triangle.
+// Normals and facing for one view, per vertex and triangle.
 struct ViewGeometry {
-  ScreenPoints screen;                 // samples
   std::vector<Eigen::Vector3d> vertex_normal;
   std::vector<Eigen::Vector3d> face_normal;
   std::vector<char> front;             // triangle faces the viewer
@@ -95,33 +94,53 @@ int nearest_patch(const std::vector<int>& vertex_patch, const std::array<int, 3>
   return best;
 }
 
+// Renders one view in horizontal bands of the supersampled picture, so that the
+// sample buffers stay small (cache-resident, no page faults for 16 M samples):
+// each band rasterizes every triangle clipped to it, shades, draws lines and is
+// box-filtered into the tile. Node discs come last, at output resolution, once
+// the band holding each node's centre has decided whether it is visible.
 class TileRenderer {
  public:
   TileRenderer(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options, const Camera& camera,
-               int samples_x, int samples_y, double line_px)
+               int width, int height, double line_px)
       : mesh_(mesh),
         layers_(layers),
         options_(options),
         camera_(camera.scaled(options.supersample)),
         ss_(options.supersample),
+        width_(width),
+        height_(height),
         line_px_(line_px),
-        depth_(samples_x, samples_y),
-        image_(samples_x, samples_y, options.background) {}
+        depth_(0, 0) {}
 
   Image run() {
     prepare_geometry();
-    rasterize_triangles(geometry_.screen, mesh_.triangles, depth_);
     if (layers_.param) chart_state_ = chart_states(mesh_, *layers_.param);
-    shade_surface();
-    draw_lines();
-    return image_.downsampled(ss_);
+    Image tile(width_, height_, options_.background);
+    std::vector<char> node_visible(layers_.complex ? layers_.complex->nodes.size() : 0, 0);
+    constexpr int kBandRows = 32;  // output rows per band
+    band_.resize(screen_.size());
+    for (int y0 = 0; y0 < height_; y0 += kBandRows) {
+      const int rows = std::min(kBandRows, height_ - y0);
+      const Eigen::Vector3d shift(0, static_cast<double>(y0) * ss_, 0);
+      for (std::size_t v = 0; v < screen_.size(); ++v) band_[v] = screen_[v] - shift;
+      depth_ = DepthBuffer(width_ * ss_, rows * ss_);
+      image_ = Image(width_ * ss_, rows * ss_, options_.background);
+      rasterize_triangles(band_, mesh_.triangles, depth_);
+      shade_surface();
+      draw_lines();
+      mark_visible_nodes(node_visible);
+      tile.paste(image_.downsampled(ss_), 0, y0);
+    }
+    draw_nodes(tile, node_visible);
+    return tile;
   }
 
  private:
   void prepare_geometry() {
     const int nv = static_cast<int>(mesh_.V.rows());
-    geometry_.screen.resize(nv);
-    for (int v = 0; v < nv; ++v) geometry_.screen[v] = camera_.project(mesh_.V.row(v).transpose());
+    screen_.resize(nv);
+    for (int v = 0; v < nv; ++v) screen_[v] = camera_.project(mesh_.V.row(v).transpose());
     geometry_.vertex_normal.assign(nv, Eigen::Vector3d::Zero());
     geometry_.face_normal.resize(mesh_.triangles.size());
     geometry_.front.resize(mesh_.triangles.size());
@@ -147,7 +166,7 @@ class TileRenderer {
 
   Color base_color(int t, const Eigen::Vector3d& w) const {
     const auto& tri = mesh_.triangles[t];
-    const auto& P = geometry_.screen;
+    const auto& P = band_;
     if (layers_.scalar) {
       const ScalarLayer& s = *layers_.scalar;
       double span = s.high - s.low;
@@ -192,7 +211,7 @@ class TileRenderer {
         int t = depth_.triangle(x, y);
         if (t < 0) continue;
         const auto& tri = mesh_.triangles[t];
-        Eigen::Vector3d w = barycentric(geometry_.screen[tri[0]], geometry_.screen[tri[1]], geometry_.screen[tri[2]], x, y);
+        Eigen::Vector3d w = barycentric(band_[tri[0]], band_[tri[1]], band_[tri[2]], x, y);
         Color c = base_color(t, w);
         if (options_.lighting) {
           Eigen::Vector3d n = geometry_.face_normal[t];
@@ -212,11 +231,21 @@ class TileRenderer {
       }
   }
 
+  // A point clearly behind the surface at its own sample. Mesh edges with
+  // both ends hidden are skipped: they are short, so at most a sliver of them
+  // could show, and skipping halves the cost of a closed mesh's wireframe.
+  bool hidden(const Eigen::Vector3d& p) const {
+    int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    if (x < 0 || y < 0 || x >= depth_.width() || y >= depth_.height() || depth_.triangle(x, y) < 0) return false;
+    return p.z() > depth_.depth(x, y) + depth_offset_;
+  }
+
   void draw_lines() {
-    const auto& P = geometry_.screen;
+    const auto& P = band_;
     if (layers_.wire) {
       LineStyle wire{kWire, std::max(1.0, 0.35 * line_px_) * ss_, depth_offset_};
-      for (const auto& e : mesh_.edges) draw_segment(image_, &depth_, P[e[0]], P[e[1]], wire);
+      for (const auto& e : mesh_.edges)
+        if (!hidden(P[e[0]]) || !hidden(P[e[1]])) draw_segment(image_, &depth_, P[e[0]], P[e[1]], wire);
     }
     if (layers_.complex) {
       LineStyle arc{kArc, line_px_ * ss_, depth_offset_};
@@ -226,10 +255,26 @@ class TileRenderer {
         for (int v : path) points.push_back(P[v]);
         draw_polyline(image_, &depth_, points, arc);
       }
-      double radius = 2.1 * line_px_ * ss_;
-      for (const auto& node : layers_.complex->nodes)
-        draw_disc(image_, &depth_, P[node.vertex], radius, node_color(node.type), kNodeOutline, 0.35 * radius,
-                  depth_offset_);
+    }
+  }
+
+  // A node is visible when its centre sample, in this band, is not behind the surface.
+  void mark_visible_nodes(std::vector<char>& visible) const {
+    if (!layers_.complex) return;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+      const Eigen::Vector3d& p = band_[layers_.complex->nodes[i].vertex];
+      int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+      if (x >= 0 && y >= 0 && x < depth_.width() && y < depth_.height()) visible[i] = !hidden(p);
+    }
+  }
+
+  void draw_nodes(Image& tile, const std::vector<char>& visible) const {
+    const double radius = 2.1 * line_px_;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+      if (!visible[i]) continue;
+      const auto& node = layers_.complex->nodes[i];
+      draw_disc(tile, nullptr, screen_[node.vertex] / ss_, radius, node_color(node.type), kNodeOutline,
+                0.35 * radius, 0);
     }
   }
 
@@ -238,9 +283,12 @@ class TileRenderer {
   const RenderOptions& options_;
   Camera camera_;
   int ss_;
+  int width_, height_;  // of the tile, in output pixels
   double line_px_;
-  DepthBuffer depth_;
-  Image image_;
+  ScreenPoints screen_;  // vertices in tile samples
+  ScreenPoints band_;    // the same, relative to the current band
+  DepthBuffer depth_;    // of the current band
+  Image image_;          // of the current band, supersampled
   ViewGeometry geometry_;
   std::vector<signed char> chart_state_;
   Eigen::Vector3d light_;
@@ -276,18 +324,21 @@ RenderMesh make_render_mesh(const mesh::PolygonSoup& soup, const std::string& so
   mesh.V.resize(used, 3);
   for (int v = 0; v < nv; ++v)
     if (mesh.render_vertex[v] >= 0) mesh.V.row(mesh.render_vertex[v]) = soup.V.row(v);
-  std::set<std::pair<int, int>> edges;
+  std::vector<std::uint64_t> edge_keys;  // (min << 32) | max, sorted and unique below
   for (const auto& face : soup.faces) {
     const int n = static_cast<int>(face.size());
     for (int k = 1; k + 1 < n; ++k)
       mesh.triangles.push_back(
           {mesh.render_vertex[face[0]], mesh.render_vertex[face[k]], mesh.render_vertex[face[k + 1]]});
     for (int k = 0; k < n; ++k) {
-      int a = mesh.render_vertex[face[k]], b = mesh.render_vertex[face[(k + 1) % n]];
-      edges.insert({std::min(a, b), std::max(a, b)});
+      std::uint64_t a = mesh.render_vertex[face[k]], b = mesh.render_vertex[face[(k + 1) % n]];
+      edge_keys.push_back(std::min(a, b) << 32 | std::max(a, b));
     }
   }
-  for (const auto& [a, b] : edges) mesh.edges.push_back({a, b});
+  std::sort(edge_keys.begin(), edge_keys.end());
+  edge_keys.erase(std::unique(edge_keys.begin(), edge_keys.end()), edge_keys.end());
+  mesh.edges.reserve(edge_keys.size());
+  for (std::uint64_t key : edge_keys) mesh.edges.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu)});
   mesh.box.setEmpty();
   for (int v = 0; v < used; ++v) mesh.box.extend(Eigen::Vector3d(mesh.V.row(v).transpose()));
   return mesh;
@@ -336,15 +387,17 @@ Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& 
   if (layers.complex) check_layer_size(layers.complex->vertex_patch.size(), mesh, "the complex's vertex_patch");
   if (layers.param) check_layer_size(layers.param->uv.size(), mesh, "the parameterization");
 
-  Image picture(options.width, options.height, options.background);
+  Image picture;
   for (int view = 0; view < static_cast<int>(options.views.size()); ++view) {
     Tile tile = view_tile(mesh, options, view);
     if (tile.width < 1 || tile.height < 1) throw UsageError("the picture is too small for its views");
     double line_px = options.line_width > 0 ? options.line_width
                                             : std::max(2.0, std::min(tile.width, tile.height) / 250.0);
-    TileRenderer renderer(mesh, layers, options, tile.camera, tile.width * options.supersample,
-                          tile.height * options.supersample, line_px);
-    picture.paste(renderer.run(), tile.x0, tile.y0);
+    TileRenderer renderer(mesh, layers, options, tile.camera, tile.width, tile.height, line_px);
+    Image tile_image = renderer.run();
+    if (tile.width == options.width && tile.height == options.height) return tile_image;  // one view
+    if (view == 0) picture = Image(options.width, options.height, options.background);
+    picture.paste(tile_image, tile.x0, tile.y0);
   }
   return picture;
 }
