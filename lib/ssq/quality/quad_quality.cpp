@@ -211,9 +211,27 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   for (int f = 0; f < input.num_faces(); ++f) input_triangles[f] = {input.F()(f, 0), input.F()(f, 1), input.F()(f, 2)};
   const TriangleBvh input_bvh(input.V(), input_triangles);
   const std::vector<Eigen::Vector3d> input_vertex_normals = vertex_normals(input);
+  // The input's normal at a closest point: where the surface has one (inside a
+  // triangle) that triangle's normal; on an edge the mean of its two faces'
+  // normals, at a vertex its angle-weighted normal, so that a point on a crease
+  // is not judged against one side only.
   auto input_normal_at = [&](const ClosestPoint& c) -> Eigen::Vector3d {
-    Eigen::Vector3d n = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) n += c.barycentric[k] * input_vertex_normals[input.F()(c.triangle, k)];
+    constexpr double kOnEdge = 1e-6;  // barycentric coordinate below which the point is on the opposite edge
+    int zero_corner = -1, zeros = 0;
+    for (int k = 0; k < 3; ++k)
+      if (c.barycentric[k] <= kOnEdge) {
+        zero_corner = k;
+        ++zeros;
+      }
+    Eigen::Vector3d n = input.face_normal(c.triangle);
+    if (zeros == 1) {
+      const int h = 3 * c.triangle + (zero_corner + 1) % 3;  // runs along the edge opposite zero_corner
+      if (input.twin(h) >= 0) n += input.face_normal(mesh::TriMesh::face(input.twin(h)));
+    } else if (zeros >= 2) {
+      int corner = 0;
+      c.barycentric.maxCoeff(&corner);
+      n = input_vertex_normals[input.F()(c.triangle, corner)];
+    }
     const double length = n.norm();
     return length > 1e-12 ? Eigen::Vector3d(n / length) : input.face_normal(c.triangle);
   };

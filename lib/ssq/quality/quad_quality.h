@@ -71,10 +71,11 @@ struct QualityReport {
   double edge_mean = 0, edge_sigma = 0, edge_min = 0, edge_max = 0;
 
   // Scaled Jacobian of each quad corner: ((e₁ × e₂)·n) / (|e₁||e₂|), e₁ to the
-  // next corner, e₂ to the previous, n the input's normal at the point of the
-  // input nearest the corner (barycentric blend of angle-weighted vertex
-  // normals, normalised; the triangle's normal if the blend vanishes).
-  // 0 for a corner with a zero-length side.
+  // next corner, e₂ to the previous, n the input's unit normal at the point of
+  // the input nearest the corner: the normal of the nearest triangle when the
+  // point is inside it, the normalised sum of the two faces' normals when it is
+  // on an edge (barycentric coordinate ≤ 1e-6 opposite it), the angle-weighted
+  // vertex normal when it is at a vertex. 0 for a corner with a zero-length side.
   double jacobian_min = 0, jacobian_mean = 0;
   long inverted_corners = 0;  // scaled Jacobian ≤ 0
   // Faces (of any vertex count) whose Newell normal Σ pᵢ × pᵢ₊₁ has a negative

@@ -166,6 +166,10 @@ std::string format_report_text(const QualityReport& r, const std::string& input_
          ", manifold " + yes_no(r.checks.manifold) + ", oriented " + yes_no(r.checks.oriented) +
          ", topology preserved " + yes_no(r.checks.topology_preserved) + ", flip-free " + yes_no(r.checks.flip_free) +
          "\n";
+  out += printf_string("table 2      %d %d %.2f %.2f %.6g %.6g %s %s  (vertices, ext., angle mean, sigma, edge mean, "
+                       "sigma, L2, L2,1)\n",
+                       t.vertices, r.extraordinary_vertices, r.angle_mean, r.angle_sigma, r.edge_mean, r.edge_sigma,
+                       efficiency_text(r.l2_efficiency).c_str(), efficiency_text(r.l21_efficiency).c_str());
   const auto failures = r.failures();
   if (failures.empty()) {
     out += "verdict      valid\n";

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include "quality/quad_fixtures.h"
+#include "test_support.h"
 #include "ssq/io/json_document.h"
+#include "ssq/io/mesh_io.h"
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/quality/quad_quality.h"
@@ -174,4 +176,22 @@ TEST_CASE("the report is deterministic, thread-independent and matches its schem
 
   const std::string text = quality::format_report_text(quality::measure_quality(input, torus, one), "in.obj", "q.obj");
   CHECK(text.find("verdict      valid") != std::string::npos);
+}
+
+TEST_CASE("a triangle mesh against itself: distance 0, no flips, only the non-quads fail", "[quality]") {
+  std::vector<std::string> paths = {test::test_data("spot.obj")};
+  for (const char* name : {"fandisk.obj", "rocker_arm.obj"})
+    if (!test::shared_mesh(name).empty()) paths.push_back(test::shared_mesh(name));
+  for (const auto& path : paths) {
+    INFO(path);
+    const auto soup = io::read_polygon_soup(path);
+    const auto input = mesh::prepare_mesh(soup, path);
+    const auto r = quality::measure_quality(input, soup, few_samples(100000));
+    CHECK(r.hausdorff / r.input.bbox_diagonal < 1e-12);
+    CHECK(r.flipped_faces == 0);
+    CHECK(r.checks.topology_preserved);
+    CHECK(r.checks.manifold);
+    CHECK(r.checks.oriented);
+    CHECK(r.failures() == std::vector<std::string>{std::to_string(soup.faces.size()) + " faces are not quads"});
+  }
 }
