@@ -1,0 +1,60 @@
+// ssq-band: critical-point counts of each eigenfunction's complex on a coarse
+// mesh (Fig. 4), and the eigenvalue whose complex best meets a target (§3.2).
+#include <optional>
+
+#include "cli.h"
+#include "ssq/io/file.h"
+#include "ssq/io/mesh_io.h"
+#include "ssq/select/band.h"
+#include "ssq/util/log.h"
+
+int main(int argc, char** argv) {
+  using namespace ssq;
+  std::string mesh_path, eigs_path, output = "-", csv_output;
+  double vertex_fraction = 1.0;
+  std::optional<int> target_patches;
+  bool dual = false;
+
+  auto app = cli::make_app("ssq-band", "Critical-point counts of the low eigenfunctions (Fig. 4) and the band choice");
+  app->add_option("mesh", mesh_path, "Mesh the eigenvectors belong to (usually the coarse one)")->required();
+  app->add_option("eigs", eigs_path, "Eigen file of that mesh (ssq-eigs)")->required();
+  app->add_option("-o,--output", output, "Band table, ssq-band JSON; - for stdout")->capture_default_str();
+  app->add_option("--csv", csv_output, "Also write the table as CSV (index,eigenvalue,...,critical_points,...)");
+  app->add_option("--vertex-fraction", vertex_fraction,
+                  "Vertices of this mesh / vertices of the full mesh (scales standard-problem eigenvalues)")
+      ->check(CLI::Range(1e-9, 1.0))
+      ->capture_default_str();
+  app->add_option("--target-patches", target_patches, "Choose the eigenvector whose complex has about this many patches")
+      ->check(CLI::PositiveNumber);
+  app->add_flag("--dual", dual, "Count quasi-dual patches (#saddle) instead of primal ones (2·#saddle) for the choice");
+
+  return cli::run(*app, argc, argv, [&] {
+    const mesh::TriMesh mesh = io::load_mesh(mesh_path);
+    const spectral::EigenFile eigs = spectral::read_eigen_file(eigs_path);
+    log::Progress progress("band");
+    const select::BandTable table = select::band_table(mesh, eigs, io::display_name(eigs_path), vertex_fraction);
+    progress.done(std::to_string(table.rows.size()) + " complexes");
+    io::Json document = io::document_header(
+        "band", 1, "ssq-band",
+        {{"vertex_fraction", vertex_fraction}, {"target_patches", target_patches ? io::Json(*target_patches) : io::Json()},
+         {"dual", dual}});
+    document.update(select::to_json(table));
+    document["mesh_fingerprint"] = eigs.mesh_fingerprint;
+    document["eigs_file"] = io::display_name(eigs_path);
+    if (target_patches) {
+      const select::BandRow& row = select::choose_band(table, *target_patches, dual);
+      document["choice"] = {{"index", row.index},
+                            {"eigenvalue", row.eigenvalue},
+                            {"mass_adjusted_eigenvalue", row.mass_adjusted_eigenvalue},
+                            {"kind", dual ? "dual" : "primal"},
+                            {"patches", dual ? row.dual_patches : row.primal_patches},
+                            {"target_patches", *target_patches}};
+      log::info("chosen: eigenvector " + std::to_string(row.index) + ", λ = " + std::to_string(row.eigenvalue) + ", " +
+                std::to_string(dual ? row.dual_patches : row.primal_patches) + " patches (target " +
+                std::to_string(*target_patches) + ")");
+    }
+    io::validate_document(document, "ssq-band output", "band");
+    if (!csv_output.empty()) io::write_file_atomically(csv_output, select::to_csv(table));
+    io::write_document(output, document);
+  });
+}
