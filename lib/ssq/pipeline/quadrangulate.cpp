@@ -1,0 +1,183 @@
+#include "ssq/pipeline/quadrangulate.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "ssq/io/file.h"
+#include "ssq/io/mesh_io.h"
+#include "ssq/pipeline/process.h"
+#include "ssq/util/log.h"
+
+namespace ssq::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shell_quote(const std::string& s) {
+  if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string to_text(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+class Runner {
+ public:
+  Runner(const QuadrangulateOptions& options, QuadrangulateReport& report, const std::string& folder)
+      : options_(options), report_(report), folder_(folder) {}
+
+  // Runs tool `name` with `args` in the work folder; a failure stops the pipeline.
+  void stage(const std::string& label, const std::string& tool, std::vector<std::string> args) {
+    std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
+    argv.insert(argv.end(), args.begin(), args.end());
+    if (options_.quiet) argv.push_back("--quiet");
+    log::info("[" + std::to_string(report_.stages.size() + 1) + "] " + label);
+    std::string line;
+    for (const auto& a : argv) line += (line.empty() ? "" : " ") + shell_quote(a);
+    script_ += line + "\n";
+    const ProcessResult result = run_process(argv);
+    report_.stages.push_back({label, argv, result.wall_seconds, result.peak_memory_kb});
+    if (result.exit_status != 0)
+      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " +
+                            std::to_string(result.exit_status) + "); work files in " + folder_,
+                        result.exit_status);
+  }
+
+  std::string file(const std::string& name) const { return folder_ + "/" + name; }
+  const std::string& script() const { return script_; }
+
+ private:
+  const QuadrangulateOptions& options_;
+  QuadrangulateReport& report_;
+  std::string folder_;
+  std::string script_ = "#!/bin/sh\n# The stages ssq-quadrangulate ran, in order; each can be re-run on its own.\nset -e\n";
+};
+
+}  // namespace
+
+QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
+  QuadrangulateReport report;
+  // Refuse a bad input before creating anything.
+  const mesh::TriMesh mesh = io::load_mesh(options.input);
+  const std::string input = fs::absolute(options.input).string();
+  const int n = mesh.num_vertices();
+  report.target_faces = options.target_faces ? *options.target_faces
+                        : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
+                                                  : std::max(64, static_cast<int>(std::lround(0.6 * n)));
+  if (report.target_faces < 1) throw UsageError("the target size must be positive");
+  report.target_patches =
+      std::max(4, static_cast<int>(std::lround(double(report.target_faces) /
+                                               (options.preferred_density * options.preferred_density))));
+
+  std::string folder = options.keep_folder;
+  if (folder.empty()) {
+    std::string pattern = (fs::temp_directory_path() / "ssq-quadrangulate.XXXXXX").string();
+    if (!mkdtemp(&pattern[0])) throw IoError("cannot create a temporary work folder: " + std::string(std::strerror(errno)));
+    folder = pattern;
+  } else {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw IoError(folder + ": cannot create the work folder: " + ec.message());
+    folder = fs::absolute(folder).string();
+  }
+  report.work_folder = folder;
+  struct Cleanup {
+    std::string folder;
+    bool keep;
+    ~Cleanup() {
+      if (!keep) {
+        std::error_code ec;
+        fs::remove_all(folder, ec);
+      }
+    }
+  } cleanup{folder, !options.keep_folder.empty()};
+
+  Runner run(options, report, folder);
+  const bool multiresolution = n > 2 * options.coarse_vertices;
+  const int band_pairs = std::min(options.band_pairs, (multiresolution ? options.coarse_vertices : n) - 1);
+
+  // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
+  std::string band_mesh = input, band_mass;
+  if (multiresolution) {
+    band_mesh = run.file("coarse.obj");
+    band_mass = run.file("coarse.M.mtx");
+    run.stage("simplify to " + std::to_string(options.coarse_vertices) + " vertices", "ssq-simplify",
+              {input, "-n", std::to_string(options.coarse_vertices), "-o", band_mesh, "--mass", band_mass});
+    run.stage("coarse Laplacian", "ssq-laplace", {band_mesh, "-o", run.file("coarse.L.mtx")});
+  } else {
+    band_mass = run.file("M.mtx");
+    run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("coarse.L.mtx"), "--mass", band_mass});
+  }
+  run.stage(std::to_string(band_pairs) + " lowest eigenpairs", "ssq-eigs",
+            {run.file("coarse.L.mtx"), "--mass", band_mass, "-k", std::to_string(band_pairs), "-o",
+             run.file("coarse.eigs.json")});
+  const std::string vertex_fraction = to_text(multiresolution ? double(options.coarse_vertices) / n : 1.0);
+  run.stage("band table (Fig. 4)", "ssq-band",
+            {band_mesh, run.file("coarse.eigs.json"), "--vertex-fraction", vertex_fraction, "--target-patches",
+             std::to_string(report.target_patches), "--csv", run.file("band.csv"), "-o", run.file("band.json")});
+  const io::Json band = io::read_document(run.file("band.json"), "band");
+
+  // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
+  std::string eigs = run.file("coarse.eigs.json");
+  std::vector<std::string> candidates;
+  if (multiresolution) {
+    eigs = run.file("eigs.json");
+    run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
+    run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
+              {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k", std::to_string(std::min(options.fine_pairs, n - 1)),
+               "--sigma", to_text(band["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
+  } else {
+    // The band was computed on this very mesh: the candidates are the rows around the choice.
+    const int chosen = band["choice"]["index"].get<int>();
+    const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band_pairs - options.fine_pairs));
+    std::string list;
+    for (int i = first; i < std::min(band_pairs, first + options.fine_pairs); ++i)
+      list += (list.empty() ? "" : ",") + std::to_string(i);
+    candidates = {"--vectors", list};
+  }
+
+  // §5.4: rank primal and quasi-dual complexes by distortion after one relaxation step.
+  std::vector<std::string> select_args = {input, eigs, "--target-patches", std::to_string(report.target_patches),
+                                          "--winner", run.file("complex.json"), "-o", run.file("select.json")};
+  select_args.insert(select_args.end(), candidates.begin(), candidates.end());
+  run.stage("select the base complex", "ssq-select", select_args);
+  report.choice = io::read_document(run.file("select.json"), "select")["winner"];
+
+  run.stage("relax and parameterize", "ssq-relax", {input, run.file("complex.json"), "-o", run.file("param.json")});
+  run.stage("remesh", "ssq-remesh",
+            {input, run.file("param.json"), "--target-faces", std::to_string(report.target_faces), "-o", options.output});
+  run.stage("quality", "ssq-quality", {input, options.output, "--json", "-o", run.file("quality.json")});
+
+  io::write_file_atomically(run.file("commands.sh"), run.script());
+  chmod(run.file("commands.sh").c_str(), 0755);
+  io::write_document(run.file("pipeline.json"), to_json(report));
+  return report;
+}
+
+io::Json to_json(const QuadrangulateReport& report) {
+  io::Json stages = io::Json::array();
+  for (const auto& s : report.stages)
+    stages.push_back(
+        {{"name", s.name}, {"command", s.command}, {"wall_seconds", s.wall_seconds}, {"peak_memory_kb", s.peak_memory_kb}});
+  io::Json document = io::document_header("pipeline", 1, "ssq-quadrangulate", io::Json::object());
+  document["target_faces"] = report.target_faces;
+  document["target_patches"] = report.target_patches;
+  document["winner"] = report.choice;
+  document["stages"] = stages;
+  document["work_folder"] = report.work_folder;
+  return document;
+}
+
+}  // namespace ssq::pipeline

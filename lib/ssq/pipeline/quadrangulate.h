@@ -1,0 +1,63 @@
+#pragma once
+// The pipeline driver behind ssq-quadrangulate: every stage runs as its own
+// executable on files in a work folder, so that a user can inspect and re-run
+// any of them (with --keep). Defaults follow the paper: band search on a
+// 1000-vertex approximation (§3.2), the 20 pairs nearest the chosen
+// eigenvalue on the full mesh (Eq. 4), primal and quasi-dual complexes ranked
+// by parametric distortion after one relaxation step (§5.4), full relaxation,
+// then remeshing at the density that meets the target size (§5.3).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssq/io/json_document.h"
+#include "ssq/util/errors.h"
+
+namespace ssq::pipeline {
+
+struct QuadrangulateOptions {
+  std::string input;
+  std::string output;
+  std::optional<int> target_faces;     // default: 0.6 × input vertices (a closed quad mesh has about as many faces as vertices)
+  std::optional<int> target_vertices;  // alternative to target_faces
+  std::string keep_folder;             // empty: a temporary folder, removed at the end
+  std::string tools_folder;            // where the ssq-* executables are
+  int coarse_vertices = 1000;          // band search mesh size (skipped for smaller inputs)
+  int band_pairs = 81;                 // eigenpairs on the coarse mesh (constant + 80)
+  int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
+  int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
+  bool quiet = false;
+};
+
+struct StageRecord {
+  std::string name;
+  std::vector<std::string> command;
+  double wall_seconds = 0;
+  long peak_memory_kb = 0;
+};
+
+struct QuadrangulateReport {
+  std::vector<StageRecord> stages;
+  int target_faces = 0;
+  int target_patches = 0;
+  io::Json choice;  // the winning candidate of ssq-select
+  std::string work_folder;
+};
+
+// A stage that exited non-zero: its status becomes the driver's.
+class StageFailed : public Error {
+ public:
+  StageFailed(const std::string& what, int status) : Error(what), status_(status) {}
+  int exit_status() const override { return status_; }
+
+ private:
+  int status_;
+};
+
+// \throw StageFailed with the failing stage's exit status and its name,
+// InputError for an unusable input mesh, IoError for the work folder.
+QuadrangulateReport quadrangulate(const QuadrangulateOptions& options);
+
+io::Json to_json(const QuadrangulateReport& report);
+
+}  // namespace ssq::pipeline

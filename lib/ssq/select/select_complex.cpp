@@ -1,0 +1,168 @@
+#include "ssq/select/select_complex.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "ssq/complex/quasi_dual.h"
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/morse/morse_smale.h"
+#include "ssq/param/relax.h"
+#include "ssq/util/errors.h"
+
+namespace ssq::select {
+namespace {
+
+struct Work {
+  Candidate candidate;
+  complex::Complex complex;
+};
+
+int irregular(const complex::Complex& c) {
+  int count = 0;
+  for (int valence : c.node_valences()) count += valence != 4;
+  return count;
+}
+
+// Runs job(i) for i in [0, n) on `threads` threads; results are written by index, so the order is deterministic.
+template <typename Job>
+void parallel_for(int n, int threads, const Job& job) {
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next++; i < n; i = next++) job(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+}
+
+}  // namespace
+
+double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, const Eigen::Vector3d& direction) {
+  double sum = 0, weight = 0;
+  const Eigen::Vector3d d = direction.normalized();
+  for (int t = 0; t < mesh.num_faces(); ++t) {
+    const Eigen::Vector3d a = mesh.position(mesh.F()(t, 0)), b = mesh.position(mesh.F()(t, 1)),
+                          c = mesh.position(mesh.F()(t, 2));
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    const double twice_area = n.norm();
+    if (twice_area == 0) continue;
+    n /= twice_area;
+    // Gradient of the linear interpolant: Σ f_i (n × e_i) / (2A), e_i the edge opposite corner i.
+    const Eigen::Vector3d g = (f[mesh.F()(t, 0)] * n.cross(c - b) + f[mesh.F()(t, 1)] * n.cross(a - c) +
+                               f[mesh.F()(t, 2)] * n.cross(b - a)) /
+                              twice_area;
+    const Eigen::Vector3d tangent = d - d.dot(n) * n;
+    const double g_norm = g.norm(), t_norm = tangent.norm();
+    if (g_norm == 0 || t_norm == 0) continue;
+    const double w = 0.5 * twice_area * t_norm;
+    sum += w * std::abs(g.dot(tangent)) / (g_norm * t_norm);
+    weight += w;
+  }
+  return weight > 0 ? sum / weight : 0;
+}
+
+Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
+                         const SelectOptions& options) {
+  const std::string fingerprint = mesh::fingerprint(mesh);
+  std::vector<int> vectors = options.vectors;
+  if (vectors.empty())
+    for (int i = 0; i < eigs.eigenvalues.size(); ++i)
+      if (!(eigs.which == "smallest" && i == 0)) vectors.push_back(i);  // the constant has no complex
+  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+
+  // Complexes first (cheap), then relaxation of the most promising ones.
+  std::vector<Work> work(2 * vectors.size());
+  parallel_for(static_cast<int>(vectors.size()), threads, [&](int i) {
+    const int index = vectors[i];
+    const Eigen::VectorXd f = spectral::eigenvector(eigs, index, fingerprint, eigs_source);
+    const std::vector<double> values(f.data(), f.data() + f.size());
+    Work& primal = work[2 * i];
+    Work& dual = work[2 * i + 1];
+    for (Work* w : {&primal, &dual}) {
+      w->candidate.vector = index;
+      w->candidate.eigenvalue = eigs.eigenvalues[index];
+      if (options.align) w->candidate.alignment = gradient_alignment(mesh, f, *options.align);
+    }
+    dual.candidate.kind = complex::ComplexKind::Dual;
+    try {
+      primal.complex = morse::morse_smale_complex(mesh, values);
+      primal.complex.source = {{"eigs_file", eigs_source}, {"vector", index}, {"eigenvalue", eigs.eigenvalues[index]}};
+      dual.complex = complex::quasi_dual_complex(mesh, primal.complex);
+    } catch (const std::exception& e) {
+      primal.candidate.failure = dual.candidate.failure = e.what();
+      return;
+    }
+    for (Work* w : {&primal, &dual}) {
+      w->candidate.nodes = static_cast<int>(w->complex.nodes.size());
+      w->candidate.irregular_nodes = irregular(w->complex);
+      w->candidate.patches = static_cast<int>(w->complex.patches.size());
+    }
+  });
+
+  std::vector<int> to_relax;
+  for (int i = 0; i < static_cast<int>(work.size()); ++i)
+    if (work[i].candidate.failure.empty()) to_relax.push_back(i);
+  if (options.target_patches) {
+    const int target = *options.target_patches;
+    std::stable_sort(to_relax.begin(), to_relax.end(), [&](int a, int b) {
+      return std::abs(work[a].candidate.patches - target) < std::abs(work[b].candidate.patches - target);
+    });
+    if (static_cast<int>(to_relax.size()) > options.max_candidates) to_relax.resize(options.max_candidates);
+  }
+
+  parallel_for(static_cast<int>(to_relax.size()), threads, [&](int j) {
+    Work& w = work[to_relax[j]];
+    try {
+      param::RelaxOptions relax_options;
+      relax_options.max_iterations = 1;
+      const param::RelaxResult result = param::relax(mesh, w.complex, relax_options);
+      w.candidate.relaxed = true;
+      w.candidate.distortion = result.distortion.mean;
+      w.candidate.flipped = result.distortion.flipped;
+    } catch (const std::exception& e) {
+      w.candidate.failure = e.what();
+    }
+  });
+
+  double best_distortion = std::numeric_limits<double>::infinity();
+  for (const auto& w : work)
+    if (w.candidate.relaxed) best_distortion = std::min(best_distortion, w.candidate.distortion);
+  if (!std::isfinite(best_distortion))
+    throw NumericalError(eigs_source + ": no candidate complex could be relaxed" +
+                         (work.empty() || work[0].candidate.failure.empty() ? "" : " (" + work[0].candidate.failure + ")"));
+
+  std::vector<int> order(work.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto key = [&](int i) {
+    const Candidate& c = work[i].candidate;
+    // Relaxed first; with --align, those close enough to the best distortion by alignment.
+    const bool in_slack = options.align && c.relaxed && c.distortion <= options.align_distortion_slack * best_distortion;
+    return std::make_tuple(!c.relaxed, !in_slack, in_slack ? -c.alignment : 0.0, c.relaxed ? c.distortion : 0.0, i);
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+
+  Selection selection;
+  for (int i : order) selection.ranking.push_back(work[i].candidate);
+  selection.winner = std::move(work[order.front()].complex);
+  return selection;
+}
+
+io::Json to_json(const Candidate& c) {
+  io::Json j = {{"vector", c.vector},
+                {"eigenvalue", c.eigenvalue},
+                {"kind", complex::to_string(c.kind)},
+                {"nodes", c.nodes},
+                {"irregular_nodes", c.irregular_nodes},
+                {"patches", c.patches},
+                {"relaxed", c.relaxed},
+                {"distortion", c.relaxed ? io::Json(c.distortion) : io::Json()},
+                {"flipped", c.flipped},
+                {"alignment", c.alignment}};
+  if (!c.failure.empty()) j["failure"] = c.failure;
+  return j;
+}
+
+}  // namespace ssq::select

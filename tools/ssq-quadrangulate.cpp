@@ -1,0 +1,43 @@
+// ssq-quadrangulate: the whole pipeline, each stage as its own executable.
+#include <optional>
+
+#include "cli.h"
+#include "ssq/pipeline/process.h"
+#include "ssq/pipeline/quadrangulate.h"
+#include "ssq/util/log.h"
+
+int main(int argc, char** argv) {
+  using namespace ssq;
+  pipeline::QuadrangulateOptions options;
+  std::optional<int> target_faces, target_vertices;
+
+  auto app = cli::make_app("ssq-quadrangulate", "Triangle mesh to pure-quad mesh: every stage of ssq in order");
+  app->add_option("input", options.input, "Input triangle mesh (closed, manifold)")->required();
+  app->add_option("-o,--output", options.output, "Output quad mesh (.obj or .ply)")->required();
+  auto* faces = app->add_option("--target-faces", target_faces, "Wanted number of quads [default: 0.6 × input vertices]")
+                    ->check(CLI::PositiveNumber);
+  app->add_option("--target-vertices", target_vertices, "Wanted number of output vertices (≈ faces on a closed mesh)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(faces);
+  app->add_option("--keep", options.keep_folder, "Keep every intermediate file (and commands.sh) in this folder");
+  app->add_option("--coarse-vertices", options.coarse_vertices, "Size of the band-search approximation (§3.2)")
+      ->check(CLI::Range(50, 100000))
+      ->capture_default_str();
+  app->add_option("--candidates", options.fine_pairs, "Eigenpairs near the chosen band to consider (§5.4)")
+      ->check(CLI::Range(1, 200))
+      ->capture_default_str();
+
+  return cli::run(*app, argc, argv, [&] {
+    options.target_faces = target_faces;
+    options.target_vertices = target_vertices;
+    options.quiet = log::quiet();
+    options.tools_folder = pipeline::executable_folder();
+    log::Progress progress("quadrangulate");
+    const pipeline::QuadrangulateReport report = pipeline::quadrangulate(options);
+    double total = 0;
+    for (const auto& s : report.stages) total += s.wall_seconds;
+    progress.done(options.output + " written; " + std::to_string(report.stages.size()) + " stages in " +
+                  std::to_string(total) + " s" +
+                  (options.keep_folder.empty() ? "" : "; work files in " + report.work_folder));
+  });
+}
