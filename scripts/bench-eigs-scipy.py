@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The scipy side of scripts/bench-eigs: the same shift-invert solve as ssq-eigs.
 
-usage: bench-eigs-scipy.py L.mtx M.mtx K SIGMA TOL
+usage: bench-eigs-scipy.py L.mtx M.mtx K SIGMA|smallest TOL
+"smallest" uses ssq-eigs' shift for the K smallest, -1e-8 trace(L)/trace(M).
 Prints one JSON object: read/solve seconds, eigenvalues (ascending), ncv.
 Run with Debian's /usr/bin/python3 (python3-scipy).
 """
@@ -16,11 +17,12 @@ import scipy.sparse.linalg
 
 
 def main():
-    l_path, m_path, k, sigma, tol = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+    l_path, m_path, k, tol = sys.argv[1], sys.argv[2], int(sys.argv[3]), float(sys.argv[5])
     start = time.perf_counter()
     L = scipy.io.mmread(l_path).tocsc()
     M = scipy.io.mmread(m_path).tocsc()
     read_seconds = time.perf_counter() - start
+    sigma = -1e-8 * L.diagonal().sum() / M.diagonal().sum() if sys.argv[4] == "smallest" else float(sys.argv[4])
     n = L.shape[0]
     ncv = min(n, max(2 * k + 1, 20))  # scipy's default, and ssq-eigs'
     v0 = np.random.default_rng(0).uniform(-1.0, 1.0, n)  # fixed start, as ssq-eigs

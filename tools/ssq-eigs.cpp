@@ -268,10 +268,10 @@ int main(int argc, char** argv) {
     char summary[400];
     std::snprintf(summary, sizeof summary,
                   "%d eigenpairs of %d x %d (%s), lambda in [%.6g, %.6g], largest residual %.2g; %s %.2f s, "
-                  "%d solves in %.2f s",
+                  "%d solves in %.2f s, count check %.2f s",
                   k, n, n, eigs.problem.c_str(), result.eigenvalues(0), result.eigenvalues(k - 1),
                   result.residuals.maxCoeff(), result.factorization.c_str(), result.factorization_seconds,
-                  result.operator_applications, result.iteration_seconds);
+                  result.operator_applications, result.iteration_seconds, result.verification_seconds);
     log::info(summary);
 
     // Everything is computed before anything is written: a failure leaves no file.

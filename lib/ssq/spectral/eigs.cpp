@@ -62,8 +62,9 @@ class CholmodInverse : public ShiftedInverse {
   CholmodInverse& operator=(const CholmodInverse&) = delete;
 
   // Returns false when the factorization broke down (LLᵀ: A not positive
-  // definite; LDLᵀ: a zero pivot).
-  bool factorize(const SparseMatrix& A) {
+  // definite; LDLᵀ: a zero pivot). A fill-reducing `ordering` of A's pattern
+  // (from ordering() of an earlier factorization) skips the AMD analysis.
+  bool factorize(const SparseMatrix& A, const std::vector<int>* ordering = nullptr) {
     lower_ = A.triangularView<Eigen::Lower>();
     lower_.makeCompressed();
     n_ = static_cast<int>(A.rows());
@@ -82,7 +83,14 @@ class CholmodInverse : public ShiftedInverse {
     common_.supernodal = supernodal_llt_ ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
     common_.final_ll = supernodal_llt_;
     common_.quick_return_if_not_posdef = supernodal_llt_;
-    factor_ = cholmod_analyze(&view, &common_);
+    if (ordering) {
+      common_.nmethods = 1;
+      common_.method[0].ordering = CHOLMOD_GIVEN;
+      common_.postorder = 0;
+      factor_ = cholmod_analyze_p(&view, const_cast<int*>(ordering->data()), nullptr, 0, &common_);
+    } else {
+      factor_ = cholmod_analyze(&view, &common_);
+    }
     if (!factor_) throw NumericalError("CHOLMOD analysis failed (status " + std::to_string(common_.status) + ")");
     cholmod_factorize(&view, factor_, &common_);
     if (common_.status < CHOLMOD_OK) throw NumericalError("CHOLMOD factorization failed (status " + std::to_string(common_.status) + ")");
@@ -113,6 +121,10 @@ class CholmodInverse : public ShiftedInverse {
   std::string name() const override { return supernodal_llt_ ? "cholmod-supernodal-llt" : "cholmod-simplicial-ldlt"; }
   // Sylvester's law of inertia: the number of eigenvalues below σ (LDLᵀ only).
   int negative_pivots() const { return negative_pivots_; }
+  std::vector<int> ordering() const {
+    const auto* perm = static_cast<const int*>(factor_->Perm);
+    return std::vector<int>(perm, perm + n_);
+  }
 
  private:
   bool supernodal_llt_;
@@ -230,6 +242,7 @@ constexpr double kMaxBackwardError = 1e-10;
 struct Factorized {
   std::unique_ptr<ShiftedInverse> inverse;
   int eigenvalues_below_shift = -1;  // unknown
+  std::vector<int> ordering;         // of the CHOLMOD factorization, for the inertia probes
 };
 
 Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma, Factorization choice,
@@ -251,7 +264,8 @@ Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma,
     auto llt = std::make_unique<CholmodInverse>(true);
     if (!llt->factorize(A))
       throw NumericalError("CHOLMOD: " + shifted + " is not positive definite" + (smallest ? "," + not_psd : ""));
-    return {std::move(llt), 0};
+    std::vector<int> ordering = llt->ordering();
+    return {std::move(llt), 0, std::move(ordering)};
   }
   if (choice == Factorization::Auto || choice == Factorization::Ldlt) {
     auto ldlt = std::make_unique<CholmodInverse>(false);
@@ -262,7 +276,8 @@ Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma,
     double error = factored ? backward_error(A, *ldlt) : 1.0;
     if (factored && error <= kMaxBackwardError) {
       const int below = ldlt->negative_pivots();
-      return {std::move(ldlt), below};
+      std::vector<int> ordering = ldlt->ordering();
+      return {std::move(ldlt), below, std::move(ordering)};
     }
     if (choice == Factorization::Ldlt)
       throw NumericalError("CHOLMOD: the LDL^T factorization of " + shifted +
@@ -275,7 +290,7 @@ Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma,
   if (!lu->factorize(std::move(A)))
     throw NumericalError("UMFPACK: " + shifted + " is singular (status " + std::to_string(lu->status()) +
                          "); sigma is an eigenvalue, move it slightly");
-  return {std::move(lu), -1};
+  return {std::move(lu), -1, {}};
 }
 
 struct LanczosRun {
@@ -355,7 +370,7 @@ LanczosRun run_lanczos(const ShiftedInverse& inverse, const SparseMatrix* M, int
 
 // Number of eigenvalues below τ by Sylvester's law of inertia (negative
 // pivots of the LDLᵀ of L − τM); -1 when that factorization is not reliable.
-int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau) {
+int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau, const std::vector<int>& ordering) {
   SparseMatrix A;
   if (M) {
     A = L - tau * *M;
@@ -366,7 +381,8 @@ int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau) 
   }
   A.makeCompressed();
   CholmodInverse ldlt(false);
-  if (!ldlt.factorize(A) || backward_error(A, ldlt) > kMaxBackwardError) return -1;
+  if (!ldlt.factorize(A, ordering.empty() ? nullptr : &ordering) || backward_error(A, ldlt) > kMaxBackwardError)
+    return -1;
   return ldlt.negative_pivots();
 }
 
@@ -378,7 +394,8 @@ int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau) 
 // equal the number found. Returns how many are missing (0 when the counts
 // agree or cannot be taken).
 int missing_eigenvalues(const SparseMatrix& L, const SparseMatrix* M, const std::vector<double>& sorted,
-                        std::optional<double> sigma, int below_shift, double shift) {
+                        std::optional<double> sigma, int below_shift, double shift,
+                        const std::vector<int>& ordering) {
   const int k = static_cast<int>(sorted.size());
   const double scale = std::max(std::abs(sorted.front()), std::abs(sorted.back()));
   const double cluster = 1e-8 * scale;  // eigenvalues closer than this are one cluster
@@ -394,13 +411,13 @@ int missing_eigenvalues(const SparseMatrix& L, const SparseMatrix* M, const std:
   if (sigma) {
     // The inertia at σ is known when the main factorization was LDLᵀ.
     const double lo = sorted[first_end - 1] + std::min(margin, 0.5 * (sorted[first_end] - sorted[first_end - 1]));
-    below_lo = eigenvalues_below(L, M, lo);
+    below_lo = eigenvalues_below(L, M, lo, ordering);
     found = last_start - first_end;
     if (below_lo < 0) return 0;
   } else if (below_shift != 0 && !(shift < sorted.front())) {
     return 0;
   }
-  const int below_hi = eigenvalues_below(L, M, hi);
+  const int below_hi = eigenvalues_below(L, M, hi, ordering);
   if (below_hi < 0) return 0;
   return std::max(0, below_hi - below_lo - found);
 }
@@ -456,7 +473,10 @@ EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const 
     if (!options.verify_count) break;
     std::vector<double> sorted(k);
     for (int i = 0; i < k; ++i) sorted[i] = run.values(order[i]);
-    const int missing = missing_eigenvalues(L, M, sorted, options.sigma, factorized.eigenvalues_below_shift, result.shift);
+    const auto verify_start = Clock::now();
+    const int missing = missing_eigenvalues(L, M, sorted, options.sigma, factorized.eigenvalues_below_shift,
+                                            result.shift, factorized.ordering);
+    result.verification_seconds += seconds_since(verify_start);
     if (missing == 0) break;
     if (attempt == 1)
       throw NumericalError("ARPACK missed " + std::to_string(missing) +
@@ -471,7 +491,7 @@ EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const 
   }
   result.ncv = ncv;
   result.converged = run.converged;
-  result.iteration_seconds = seconds_since(start);
+  result.iteration_seconds = seconds_since(start) - result.verification_seconds;
 
   result.eigenvalues.resize(k);
   result.vectors.resize(n, k);

@@ -48,6 +48,7 @@ struct EigsResult {
   int converged = 0;              // Ritz values that met the tolerance (≥ k)
   double factorization_seconds = 0;
   double iteration_seconds = 0;
+  double verification_seconds = 0;  // the inertia counts of verify_count
 };
 
 // The shift used for the k smallest: L is singular on a closed surface (L·1 = 0),
