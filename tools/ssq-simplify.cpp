@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
               {"vertices", std::to_string(coarse.num_vertices())},
               {"mass_type", "transferred"},
               {"vertex_fraction", std::to_string(double(coarse.num_vertices()) / fine.num_vertices())},
+              {"fine_vertices", std::to_string(fine.num_vertices())},
               {"fine_fingerprint", mesh::fingerprint(fine)}});
     }
     if (!mass_output.empty()) io::write_file_atomically(mass_output, mass_text);

@@ -123,9 +123,8 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   run.stage(std::to_string(band_pairs) + " lowest eigenpairs", "ssq-eigs",
             {run.file("coarse.L.mtx"), "--mass", band_mass, "-k", std::to_string(band_pairs), "-o",
              run.file("coarse.eigs.json")});
-  const std::string vertex_fraction = to_text(multiresolution ? double(options.coarse_vertices) / n : 1.0);
   run.stage("band table (Fig. 4)", "ssq-band",
-            {band_mesh, run.file("coarse.eigs.json"), "--vertex-fraction", vertex_fraction, "--target-patches",
+            {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-patches",
              std::to_string(report.target_patches), "--csv", run.file("band.csv"), "-o", run.file("band.json")});
   const io::Json band = io::read_document(run.file("band.json"), "band");
 
