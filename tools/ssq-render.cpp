@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
     std::optional<render::ComplexLayer> complex;
     if (!complex_path.empty()) complex = render::read_complex_layer(complex_path, mesh_fingerprint(), n);
     std::optional<render::ParamLayer> param;
-    if (!param_path.empty()) param = render::read_param_layer(param_path, mesh_fingerprint(), n);
+    if (!param_path.empty()) param = render::read_param_layer(param_path, mesh_fingerprint(), n, int(mesh.triangles.size()));
 
     render::Layers layers;
     layers.scalar = scalar ? &*scalar : nullptr;

@@ -154,7 +154,7 @@ ComplexLayer read_complex_layer(const std::string& path, const std::string& fing
 }
 
 ParamLayer param_layer_from_document(const io::Json& document, const std::string& source,
-                                     const std::string& fingerprint, int num_vertices) {
+                                     const std::string& fingerprint, int num_vertices, int num_triangles) {
   if (!document.is_object()) fail(source, "is not a JSON object");
   check_fingerprint(document, source, fingerprint, false);
   const io::Json* table = find_chart_table(document);
@@ -177,10 +177,33 @@ ParamLayer param_layer_from_document(const io::Json& document, const std::string
     if (!std::isfinite(layer.uv[v][0]) || !std::isfinite(layer.uv[v][1]))
       fail(source, "uv[" + std::to_string(v) + "] is not finite");
   }
+  auto face_patch = table->find("face_patch");
+  auto face_uv = table->find("face_uv");
+  if (face_patch == table->end() || face_uv == table->end()) return layer;
+  if (!face_patch->is_array() || !face_uv->is_array() || static_cast<int>(face_patch->size()) != num_triangles ||
+      static_cast<int>(face_uv->size()) != num_triangles)
+    fail(source, "face_patch and face_uv must list one entry per mesh triangle (" + std::to_string(num_triangles) + ")");
+  layer.face_chart.resize(num_triangles);
+  layer.face_uv.resize(num_triangles);
+  for (int f = 0; f < num_triangles; ++f) {
+    const io::Json& chart = (*face_patch)[f];
+    const io::Json& corners = (*face_uv)[f];
+    if (!chart.is_number_integer() || chart.get<int>() < 0)
+      fail(source, "face_patch[" + std::to_string(f) + "] is not a patch id");
+    if (!corners.is_array() || corners.size() != 6)
+      fail(source, "face_uv[" + std::to_string(f) + "] is not six numbers");
+    layer.face_chart[f] = chart.get<int>();
+    for (int k = 0; k < 6; ++k) {
+      if (!corners[k].is_number()) fail(source, "face_uv[" + std::to_string(f) + "] is not six numbers");
+      layer.face_uv[f][k] = corners[k].get<double>();
+      if (!std::isfinite(layer.face_uv[f][k])) fail(source, "face_uv[" + std::to_string(f) + "] is not finite");
+    }
+  }
   return layer;
 }
 
-ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices) {
+ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices,
+                            int num_triangles) {
   std::string source = io::display_name(path);
   io::Json document;
   try {
@@ -188,7 +211,7 @@ ParamLayer read_param_layer(const std::string& path, const std::string& fingerpr
   } catch (const io::Json::parse_error& e) {
     fail(source, std::string("not JSON: ") + e.what());
   }
-  return param_layer_from_document(document, source, fingerprint, num_vertices);
+  return param_layer_from_document(document, source, fingerprint, num_vertices, num_triangles);
 }
 
 }  // namespace ssq::render

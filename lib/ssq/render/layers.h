@@ -54,22 +54,27 @@ ComplexLayer complex_layer_from_document(const io::Json& document, const std::st
                                          const std::string& fingerprint, int num_vertices);
 ComplexLayer read_complex_layer(const std::string& path, const std::string& fingerprint, int num_vertices);
 
-// Per-vertex chart coordinates of a parameterization over the complex: vertex
-// v has coordinates uv[v] in the chart of patch vertex_patch[v]; vertices with
-// chart −1 (nodes, or missing coordinates) have none.
+// Chart coordinates of a parameterization over the complex. Per vertex: v has
+// coordinates uv[v] in the chart of patch vertex_patch[v] (−1: none, e.g. nodes).
+// Per face, when the document has them: the three corners of triangle f in one
+// chart, face_chart[f], so that triangles straddling patches are drawn too.
 struct ParamLayer {
   std::vector<int> vertex_patch;
   std::vector<std::array<double, 2>> uv;
+  std::vector<int> face_chart;                  // empty, or one per triangle
+  std::vector<std::array<double, 6>> face_uv;   // s0, t0, s1, t1, s2, t2
 };
 
-// The one place that knows the layout of the parameterization document, so that
-// a change of schema touches only this function. Accepted: an object holding
-// "vertex_patch" (one int per vertex) and "uv" (one [s, t] or null per vertex),
-// either at the top level or in a member object (e.g. "parameterization");
-// "mesh_fingerprint", when present at the top level, must match.
+// The one place that knows the layout of the parameterization document
+// (ssq-param v1 of ssq-relax), so that a change of schema touches only this
+// function. Read: "vertex_patch" (one int per vertex) and "uv" (one [s, t] or
+// null per vertex), from the document or from its first member object holding
+// both; and "face_patch" with "face_uv" (6 numbers per face) next to them when
+// present. "mesh_fingerprint", when present at the top level, must match.
 // \throw InputError "<source>: ..." otherwise.
 ParamLayer param_layer_from_document(const io::Json& document, const std::string& source,
-                                     const std::string& fingerprint, int num_vertices);
-ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices);
+                                     const std::string& fingerprint, int num_vertices, int num_triangles);
+ParamLayer read_param_layer(const std::string& path, const std::string& fingerprint, int num_vertices,
+                            int num_triangles);
 
 }  // namespace ssq::render

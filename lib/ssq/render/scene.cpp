@@ -31,32 +31,58 @@ struct ViewGeometry {
   std::vector<char> front;             // triangle faces the viewer
 };
 
-// Per triangle: −1 spans several charts (or lacks coordinates), 0 well oriented, 1 flipped.
-std::vector<signed char> chart_states(const RenderMesh& mesh, const ParamLayer& param) {
-  std::vector<signed char> state(mesh.triangles.size(), -1);
+// The chart and corner coordinates of triangle t, from the per-face table when
+// there is one, else from its vertices when they share a chart. False otherwise.
+bool triangle_chart(const RenderMesh& mesh, const ParamLayer& param, std::size_t t, int& chart,
+                    std::array<double, 6>& corners) {
+  if (!param.face_chart.empty()) {
+    chart = param.face_chart[t];
+    corners = param.face_uv[t];
+    return true;
+  }
+  const auto& tri = mesh.triangles[t];
+  chart = param.vertex_patch[tri[0]];
+  if (chart < 0 || param.vertex_patch[tri[1]] != chart || param.vertex_patch[tri[2]] != chart) return false;
+  for (int k = 0; k < 3; ++k) {
+    corners[2 * k] = param.uv[tri[k]][0];
+    corners[2 * k + 1] = param.uv[tri[k]][1];
+  }
+  return true;
+}
+
+struct ChartTriangle {
+  int chart = -1;  // −1: spans several charts without per-face coordinates
+  bool flipped = false;
+  std::array<double, 6> corners{};
+};
+
+// A triangle is flipped when the orientation of its (s, t) corners disagrees
+// with the majority of its chart (a chart may be mirrored as a whole: that is a
+// convention of the parameterization, not a defect).
+std::vector<ChartTriangle> chart_triangles(const RenderMesh& mesh, const ParamLayer& param) {
+  std::vector<ChartTriangle> out(mesh.triangles.size());
   std::vector<double> signed_area(mesh.triangles.size(), 0);
-  int num_charts = 0;
-  for (int p : param.vertex_patch) num_charts = std::max(num_charts, p + 1);
-  std::vector<double> positive(num_charts, 0), negative(num_charts, 0);
+  std::vector<double> positive, negative;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    int chart = param.vertex_patch[tri[0]];
-    if (chart < 0 || param.vertex_patch[tri[1]] != chart || param.vertex_patch[tri[2]] != chart) continue;
-    const auto &a = param.uv[tri[0]], &b = param.uv[tri[1]], &c = param.uv[tri[2]];
-    double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    signed_area[t] = area;
-    state[t] = 0;
-    (area >= 0 ? positive : negative)[chart] += 1;
+    ChartTriangle& ct = out[t];
+    if (!triangle_chart(mesh, param, t, ct.chart, ct.corners)) {
+      ct.chart = -1;
+      continue;
+    }
+    const auto& c = ct.corners;
+    signed_area[t] = (c[2] - c[0]) * (c[5] - c[1]) - (c[3] - c[1]) * (c[4] - c[0]);
+    if (ct.chart >= static_cast<int>(positive.size())) {
+      positive.resize(ct.chart + 1, 0);
+      negative.resize(ct.chart + 1, 0);
+    }
+    (signed_area[t] >= 0 ? positive : negative)[ct.chart] += 1;
   }
-  // A chart may be mirrored as a whole (a convention of the parameterization);
-  // a triangle is flipped when it disagrees with the majority of its chart.
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (state[t] < 0) continue;
-    int chart = param.vertex_patch[mesh.triangles[t][0]];
-    bool chart_positive = positive[chart] >= negative[chart];
-    if ((signed_area[t] >= 0) != chart_positive || signed_area[t] == 0) state[t] = 1;
+  for (std::size_t t = 0; t < out.size(); ++t) {
+    if (out[t].chart < 0) continue;
+    bool chart_positive = positive[out[t].chart] >= negative[out[t].chart];
+    out[t].flipped = signed_area[t] == 0 || (signed_area[t] > 0) != chart_positive;
   }
-  return state;
+  return out;
 }
 
 // Gradient (per sample) of the screen-linear function with values f at the triangle's corners.
@@ -115,7 +141,7 @@ class TileRenderer {
 
   Image run() {
     prepare_geometry();
-    if (layers_.param) chart_state_ = chart_states(mesh_, *layers_.param);
+    if (layers_.param) chart_triangles_ = chart_triangles(mesh_, *layers_.param);
     Image tile(width_, height_, options_.background);
     std::vector<char> node_visible(layers_.complex ? layers_.complex->nodes.size() : 0, 0);
     constexpr int kBandRows = 32;  // output rows per band
@@ -183,23 +209,23 @@ class TileRenderer {
       return c;
     }
     if (layers_.param) {
-      const ParamLayer& p = *layers_.param;
-      signed char state = chart_state_[t];
-      if (state < 0) return patch_tint(nearest_patch(p.vertex_patch, tri, w));
-      int chart = p.vertex_patch[tri[0]];
-      double k = options_.checker;
-      double s = k * (w[0] * p.uv[tri[0]][0] + w[1] * p.uv[tri[1]][0] + w[2] * p.uv[tri[2]][0]);
-      double tt = k * (w[0] * p.uv[tri[0]][1] + w[1] * p.uv[tri[1]][1] + w[2] * p.uv[tri[2]][1]);
-      Color c = patch_tint(chart);
-      if ((static_cast<long long>(std::floor(s)) + static_cast<long long>(std::floor(tt))) & 1) c = scaled(c, 0.72f);
-      Eigen::Vector2d gs = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * p.uv[tri[0]][0],
-                                           k * p.uv[tri[1]][0], k * p.uv[tri[2]][0]);
-      Eigen::Vector2d gt = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * p.uv[tri[0]][1],
-                                           k * p.uv[tri[1]][1], k * p.uv[tri[2]][1]);
-      double cover = std::max(level_coverage(s, gs, 0.8 * ss_, -1e18, 1e18), level_coverage(tt, gt, 0.8 * ss_, -1e18, 1e18));
-      c = mix(c, Color{0.15f, 0.15f, 0.15f, 1}, static_cast<float>(0.6 * cover));
-      if (state == 1) c = mix(c, kFlipped, 0.75f);
-      return c;
+      const ChartTriangle& ct = chart_triangles_[t];
+      if (ct.chart < 0) return patch_tint(nearest_patch(layers_.param->vertex_patch, tri, w));
+      const double k = options_.checker;
+      const auto& c = ct.corners;
+      double s = k * (w[0] * c[0] + w[1] * c[2] + w[2] * c[4]);
+      double tt = k * (w[0] * c[1] + w[1] * c[3] + w[2] * c[5]);
+      Color color = patch_tint(ct.chart);
+      if ((static_cast<long long>(std::floor(s)) + static_cast<long long>(std::floor(tt))) & 1)
+        color = scaled(color, 0.72f);
+      Eigen::Vector2d gs = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * c[0], k * c[2], k * c[4]);
+      Eigen::Vector2d gt = screen_gradient(P[tri[0]], P[tri[1]], P[tri[2]], k * c[1], k * c[3], k * c[5]);
+      const double unbounded = 1e18;
+      double cover = std::max(level_coverage(s, gs, 0.8 * ss_, -unbounded, unbounded),
+                              level_coverage(tt, gt, 0.8 * ss_, -unbounded, unbounded));
+      color = mix(color, Color{0.15f, 0.15f, 0.15f, 1}, static_cast<float>(0.6 * cover));
+      if (ct.flipped) color = mix(color, kFlipped, 0.75f);
+      return color;
     }
     if (layers_.complex) return patch_tint(nearest_patch(layers_.complex->vertex_patch, tri, w));
     return kSurface;
@@ -290,7 +316,7 @@ class TileRenderer {
   DepthBuffer depth_;    // of the current band
   Image image_;          // of the current band, supersampled
   ViewGeometry geometry_;
-  std::vector<signed char> chart_state_;
+  std::vector<ChartTriangle> chart_triangles_;
   Eigen::Vector3d light_;
   double depth_offset_ = 0;
 };
@@ -385,7 +411,12 @@ Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& 
     if (!(layers.scalar->high > layers.scalar->low)) throw UsageError("the colour-map range is empty");
   }
   if (layers.complex) check_layer_size(layers.complex->vertex_patch.size(), mesh, "the complex's vertex_patch");
-  if (layers.param) check_layer_size(layers.param->uv.size(), mesh, "the parameterization");
+  if (layers.param) {
+    check_layer_size(layers.param->uv.size(), mesh, "the parameterization");
+    if (!layers.param->face_chart.empty() && layers.param->face_chart.size() != mesh.triangles.size())
+      throw InputError("the parameterization has " + std::to_string(layers.param->face_chart.size()) +
+                       " faces, but the mesh has " + std::to_string(mesh.triangles.size()) + " triangles");
+  }
 
   Image picture;
   for (int view = 0; view < static_cast<int>(options.views.size()); ++view) {

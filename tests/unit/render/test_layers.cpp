@@ -173,7 +173,7 @@ TEST_CASE("the parameterization layer shows checkers of (s, t) and marks flipped
   doc["parameterization"] = {{"vertex_patch", std::vector<int>(grid.num_vertices(), 0)}, {"uv", uv}};
 
   render::ParamLayer param =
-      render::param_layer_from_document(doc, "p.json", mesh::fingerprint(grid), grid.num_vertices());
+      render::param_layer_from_document(doc, "p.json", mesh::fingerprint(grid), grid.num_vertices(), grid.num_faces());
   render::Layers layers;
   layers.param = &param;
   render::RenderOptions options = flat_options({0, 0}, 256);
@@ -205,12 +205,11 @@ TEST_CASE("the parameterization layer shows checkers of (s, t) and marks flipped
   // Null coordinates and another mesh's document.
   io::Json with_null = doc;
   with_null["parameterization"]["uv"][0] = nullptr;
-  CHECK(render::param_layer_from_document(with_null, "p.json", mesh::fingerprint(grid), grid.num_vertices())
-            .vertex_patch[0] == -1);
-  CHECK_THROWS_AS(render::param_layer_from_document(doc, "p.json", "fnv1a64:0000000000000000", grid.num_vertices()),
-                  InputError);
+  const int nv = grid.num_vertices(), nf = grid.num_faces();
+  CHECK(render::param_layer_from_document(with_null, "p.json", mesh::fingerprint(grid), nv, nf).vertex_patch[0] == -1);
+  CHECK_THROWS_AS(render::param_layer_from_document(doc, "p.json", "fnv1a64:0000000000000000", nv, nf), InputError);
   io::Json no_table = {{"format", "ssq-param"}, {"version", 1}};
-  CHECK_THROWS_AS(render::param_layer_from_document(no_table, "p.json", "x", grid.num_vertices()), InputError);
+  CHECK_THROWS_AS(render::param_layer_from_document(no_table, "p.json", "x", nv, nf), InputError);
 }
 
 TEST_CASE("the wireframe of a quad mesh draws polygon edges, not diagonals", "[render]") {
@@ -245,4 +244,70 @@ TEST_CASE("the same input gives the same bytes", "[render]") {
   CHECK(a == b);
   REQUIRE(a.size() > 8);
   CHECK(a.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+}
+
+TEST_CASE("per-face chart coordinates (ssq-param) texture the triangles that straddle patches", "[render]") {
+  const mesh::TriMesh grid = mesh::make_grid(10);  // columns at x = k/9: none on the split
+  const render::RenderMesh m = test::render_mesh_of(grid);
+  // Two charts split at x = 0.5; chart 1's coordinates are shifted by one unit so its cells are dark.
+  auto chart_of = [](const Eigen::Vector3d& p) { return p.x() < 0.5 ? 0 : 1; };
+  io::Json doc = {{"format", "ssq-param"}, {"version", 1}, {"mesh_fingerprint", mesh::fingerprint(grid)}};
+  std::vector<int> vertex_patch;
+  std::vector<io::Json> uv;
+  for (int v = 0; v < grid.num_vertices(); ++v) {
+    Eigen::Vector3d p = grid.position(v);
+    vertex_patch.push_back(chart_of(p));
+    uv.push_back({p.x() + chart_of(p), p.y()});
+  }
+  std::vector<int> face_patch;
+  std::vector<std::vector<double>> face_uv;
+  int straddling = -1;
+  for (int f = 0; f < grid.num_faces(); ++f) {
+    const Eigen::Vector3d centroid =
+        (grid.position(grid.F()(f, 0)) + grid.position(grid.F()(f, 1)) + grid.position(grid.F()(f, 2))) / 3;
+    const int chart = chart_of(centroid);
+    std::vector<double> corners;
+    bool mixed = false;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d p = grid.position(grid.F()(f, k));
+      mixed = mixed || chart_of(p) != chart;
+      corners.push_back(p.x() + chart);
+      corners.push_back(p.y());
+    }
+    if (mixed && chart == 1 && straddling < 0) straddling = f;
+    face_patch.push_back(chart);
+    face_uv.push_back(corners);
+  }
+  REQUIRE(straddling >= 0);
+  doc["vertex_patch"] = vertex_patch;
+  doc["uv"] = uv;
+  doc["face_patch"] = face_patch;
+  doc["face_uv"] = face_uv;
+
+  render::ParamLayer param = render::param_layer_from_document(doc, "p.json", mesh::fingerprint(grid),
+                                                               grid.num_vertices(), grid.num_faces());
+  REQUIRE(param.face_chart.size() == static_cast<std::size_t>(grid.num_faces()));
+  render::Layers layers;
+  layers.param = &param;
+  render::RenderOptions options = flat_options({0, 0}, 220);
+  options.checker = 1;
+  const render::Camera camera = render::view_tile(m, options, 0).camera;
+  const Eigen::Vector3d centroid = (grid.position(grid.F()(straddling, 0)) + grid.position(grid.F()(straddling, 1)) +
+                                    grid.position(grid.F()(straddling, 2))) / 3;
+  render::Color dark = render::patch_tint(1);
+  dark = {dark.r * 0.72f, dark.g * 0.72f, dark.b * 0.72f, 1};
+  CHECK(same_color(pixel_of(render::render(m, layers, options), camera.project(centroid)), dark));
+
+  // Reversing one face's corners flips it, whatever its vertices say.
+  std::swap(param.face_uv[straddling][2], param.face_uv[straddling][4]);
+  std::swap(param.face_uv[straddling][3], param.face_uv[straddling][5]);
+  const render::Color flipped = pixel_of(render::render(m, layers, options), camera.project(centroid));
+  CHECK(flipped.r > 0.8f);
+  CHECK(flipped.g < 0.4f);
+
+  io::Json short_faces = doc;
+  short_faces["face_uv"].erase(short_faces["face_uv"].begin());
+  CHECK_THROWS_AS(render::param_layer_from_document(short_faces, "p.json", mesh::fingerprint(grid),
+                                                    grid.num_vertices(), grid.num_faces()),
+                  InputError);
 }
