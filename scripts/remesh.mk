@@ -1,0 +1,78 @@
+# Remesh every mesh of a folder with ssq, one rule per stage, with real file
+# dependencies: changing an input or an option reruns only what depends on it.
+#
+#   make -f scripts/remesh.mk MESHES=meshes OUT=remeshed -j2
+#   make -f scripts/remesh.mk MESHES=meshes OUT=remeshed TARGET_FACES=5000 -j2   # reruns from the band choice on
+#
+# Needs jq. Installed as PREFIX/share/ssq/remesh.mk. For each MESHES/NAME.obj (or .off, .ply)
+# it makes OUT/NAME.quads.obj and OUT/NAME/quality.json, with every intermediate in OUT/NAME/.
+
+MESHES ?= meshes
+OUT ?= remeshed
+SSQ_BIN ?= $(patsubst %/,%,$(dir $(shell command -v ssq-laplace 2>/dev/null)))
+COARSE_VERTICES ?= 1000
+BAND_PAIRS ?= 81
+CANDIDATES ?= 20
+MAX_CANDIDATES ?= 8
+DENSITY ?= 8
+# Empty: 0.6 × the input's vertex count.
+TARGET_FACES ?=
+
+ssq = $(if $(SSQ_BIN),$(SSQ_BIN)/,)ssq-$(1)
+inputs := $(wildcard $(MESHES)/*.obj $(MESHES)/*.off $(MESHES)/*.ply)
+names := $(basename $(notdir $(inputs)))
+input_of = $(firstword $(wildcard $(MESHES)/$(1).obj $(MESHES)/$(1).off $(MESHES)/$(1).ply))
+
+.PHONY: all clean FORCE
+.DELETE_ON_ERROR:
+.SECONDARY:
+.SECONDEXPANSION:
+
+all: $(names:%=$(OUT)/%.quads.obj) $(names:%=$(OUT)/%/quality.json)
+
+clean:
+	rm -rf $(OUT)
+
+# Option files: rewritten only when the options of a stage change, so that
+# the stage (and what follows it) reruns exactly then.
+$(OUT)/%/simplify.opts: FORCE
+	@mkdir -p $(@D); echo '$(COARSE_VERTICES)' | cmp -s - $@ || echo '$(COARSE_VERTICES)' > $@
+$(OUT)/%/band.opts: FORCE
+	@mkdir -p $(@D); echo '$(BAND_PAIRS) $(TARGET_FACES) $(DENSITY)' | cmp -s - $@ || echo '$(BAND_PAIRS) $(TARGET_FACES) $(DENSITY)' > $@
+$(OUT)/%/select.opts: FORCE
+	@mkdir -p $(@D); echo '$(CANDIDATES) $(MAX_CANDIDATES) $(TARGET_FACES) $(DENSITY)' | cmp -s - $@ || echo '$(CANDIDATES) $(MAX_CANDIDATES) $(TARGET_FACES) $(DENSITY)' > $@
+$(OUT)/%/remesh.opts: FORCE
+	@mkdir -p $(@D); echo '$(TARGET_FACES)' | cmp -s - $@ || echo '$(TARGET_FACES)' > $@
+
+# §3.2: coarse approximation, its spectrum and the band table.
+$(OUT)/%/coarse.obj $(OUT)/%/coarse.M.mtx: $$(call input_of,$$*) $(OUT)/%/simplify.opts
+	$(call ssq,simplify) $< -n $(COARSE_VERTICES) -o $(OUT)/$*/coarse.obj --mass $(OUT)/$*/coarse.M.mtx
+$(OUT)/%/coarse.L.mtx: $(OUT)/%/coarse.obj
+	$(call ssq,laplace) $< -o $@
+$(OUT)/%/coarse.eigs.json: $(OUT)/%/coarse.L.mtx $(OUT)/%/coarse.M.mtx $(OUT)/%/band.opts
+	$(call ssq,eigs) $< --mass $(OUT)/$*/coarse.M.mtx -k $(BAND_PAIRS) -o $@
+$(OUT)/%/band.json: $(OUT)/%/coarse.obj $(OUT)/%/coarse.eigs.json $(OUT)/%/band.opts
+	$(call ssq,band) $< $(OUT)/$*/coarse.eigs.json --csv $(OUT)/$*/band.csv \
+	  --fine-vertices $$(sed -n 's/^%ssq fine_vertices=//p' $(OUT)/$*/coarse.M.mtx) \
+	  $(if $(TARGET_FACES),--target-faces $(TARGET_FACES)) --density $(DENSITY) -o $@
+
+# Eq. 4: the pairs of the full mesh nearest the chosen eigenvalue.
+$(OUT)/%/L.mtx $(OUT)/%/M.mtx: $$(call input_of,$$*)
+	@mkdir -p $(OUT)/$*
+	$(call ssq,laplace) $< -o $(OUT)/$*/L.mtx --mass $(OUT)/$*/M.mtx
+$(OUT)/%/eigs.json: $(OUT)/%/L.mtx $(OUT)/%/M.mtx $(OUT)/%/band.json $(OUT)/%/select.opts
+	$(call ssq,eigs) $< --mass $(OUT)/$*/M.mtx -k $(CANDIDATES) \
+	  --sigma $$(jq .choice.mass_adjusted_eigenvalue $(OUT)/$*/band.json) -o $@
+
+# §5.4: the base complex; §5.1–5.2: relaxation; §5.3: remeshing.
+$(OUT)/%/complex.json $(OUT)/%/select.json: $$(call input_of,$$*) $(OUT)/%/eigs.json $(OUT)/%/band.json $(OUT)/%/select.opts
+	$(call ssq,select) $< $(OUT)/$*/eigs.json --max-candidates $(MAX_CANDIDATES) \
+	  --target-patches $$(jq .choice.target_patches $(OUT)/$*/band.json) \
+	  --winner $(OUT)/$*/complex.json -o $(OUT)/$*/select.json
+$(OUT)/%/param.json: $$(call input_of,$$*) $(OUT)/%/complex.json
+	$(call ssq,relax) $< $(OUT)/$*/complex.json -o $@
+$(OUT)/%.quads.obj: $$(call input_of,$$*) $(OUT)/%/param.json $(OUT)/%/remesh.opts
+	$(call ssq,remesh) $< $(OUT)/$*/param.json \
+	  --target-faces $$(jq .generator.parameters.target_faces $(OUT)/$*/band.json) -o $@
+$(OUT)/%/quality.json: $$(call input_of,$$*) $(OUT)/%.quads.obj
+	$(call ssq,quality) $< $(OUT)/$*.quads.obj --json -o $@
