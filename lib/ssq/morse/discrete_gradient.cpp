@@ -165,4 +165,12 @@ int DiscreteGradient::split_vertex(int v) {
   return e;
 }
 
+int DiscreteGradient::split_face(int f) {
+  const int e = face_edge_[f];
+  if (e < 0) throw std::logic_error("split_face: triangle is critical");
+  face_edge_[f] = -1;
+  edge_face_[e] = -1;
+  return e;
+}
+
 }  // namespace ssq::morse

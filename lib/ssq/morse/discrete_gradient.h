@@ -59,6 +59,9 @@ class DiscreteGradient {
   // Anti-cancellation: unmatches v from its edge, creating a new minimum (v) and
   // a new saddle (that edge). Returns the edge. \pre v is not critical.
   int split_vertex(int v);
+  // Anti-cancellation: unmatches triangle f from its edge, creating a new
+  // maximum (f) and a new saddle (that edge). Returns the edge. \pre f is not critical.
+  int split_face(int f);
 
  private:
   void match_lower_star(int v);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
@@ -101,66 +103,117 @@ struct Cancellation {
   int low_valence_after;  // extrema of valence ≤ 2 once this cancellation is done
 };
 
-// Greedy cancellation in order of persistence up to `limit` (absolute).
-std::vector<Cancellation> simulate_cancellations(const CriticalCells& c, double limit, int& low_valence_initial) {
-  const int ns = static_cast<int>(c.saddle_edge.size());
-  const int ne = static_cast<int>(c.extremum_cell.size());
-  std::vector<int> parent(ne), valence(ne, 0);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<char> saddle_alive(ns, 1), extremum_alive(ne, 1);
-  std::vector<std::vector<int>> incident(ne);
-  for (int s = 0; s < ns; ++s)
-    for (const auto* ends : {&c.down[s], &c.up[s]})
-      for (int x : *ends) {
-        ++valence[x];
-        incident[x].push_back(s);
-      }
-  int low = 0;
-  for (int x = 0; x < ne; ++x) low += valence[x] <= 2;
-  low_valence_initial = low;
-  auto set_valence = [&](int x, int value) {
-    low += (value <= 2) - (valence[x] <= 2);
-    valence[x] = value;
-  };
+// Greedy cancellation on the combinatorial complex: saddles with their two
+// descending and two ascending endpoints, extrema merged by union-find.
+class Simplifier {
+ public:
+  explicit Simplifier(const CriticalCells& c)
+      : c_(c),
+        parent_(c.extremum_cell.size()),
+        valence_(c.extremum_cell.size(), 0),
+        saddle_alive_(c.saddle_edge.size(), 1),
+        extremum_alive_(c.extremum_cell.size(), 1),
+        incident_(c.extremum_cell.size()) {
+    std::iota(parent_.begin(), parent_.end(), 0);
+    for (int s = 0; s < static_cast<int>(c.saddle_edge.size()); ++s)
+      for (const auto* ends : {&c.down[s], &c.up[s]})
+        for (int x : *ends) {
+          ++valence_[x];
+          incident_[x].push_back(s);
+          push(s, x);
+        }
+    alive_saddles_ = static_cast<int>(c.saddle_edge.size());
+    for (int v : valence_) low_ += v <= 2;
+    low_initial_ = low_;
+  }
 
-  using Entry = std::tuple<double, int, int>;  // persistence, saddle, extremum
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  auto push = [&](int s, int x) { queue.push({std::abs(c.saddle_value[s] - c.extremum_value[x]), s, x}); };
-  for (int s = 0; s < ns; ++s)
-    for (const auto* ends : {&c.down[s], &c.up[s]})
-      for (int x : *ends) push(s, x);
+  int low_valence_initial() const { return low_initial_; }
 
-  std::vector<Cancellation> steps;
-  while (!queue.empty()) {
-    const auto [persistence, s, x] = queue.top();
-    queue.pop();
-    if (!saddle_alive[s] || !extremum_alive[x]) continue;
-    const auto& same = c.extremum_is_max[x] ? c.up[s] : c.down[s];
-    const auto& other = c.extremum_is_max[x] ? c.down[s] : c.up[s];
-    const int a = find_root(parent, same[0]), b = find_root(parent, same[1]);
-    if ((a != x && b != x) || a == b) continue;  // stale, or two arcs join them
-    if (persistence > limit) break;
+  // Cancels in order of increasing persistence while it is ≤ limit (absolute), at most max_steps times.
+  std::vector<Cancellation> run(double limit, std::size_t max_steps) {
+    std::vector<Cancellation> steps;
+    while (!queue_.empty() && steps.size() < max_steps) {
+      const auto [persistence, s, x] = queue_.top();
+      if (persistence > limit) break;
+      queue_.pop();
+      if (cancellable(s, x)) steps.push_back(cancel(s, x, persistence));
+    }
+    return steps;
+  }
+
+  // An extremum of valence 1 hangs off a single saddle whose other arc of the
+  // same kind goes elsewhere, so the pair can always be cancelled; such nodes
+  // would make patches with a slit, so they are cancelled whatever their
+  // persistence (keeping at least one saddle).
+  std::vector<Cancellation> cancel_valence_one() {
+    std::vector<Cancellation> steps;
+    std::vector<int> work;
+    for (int x = 0; x < static_cast<int>(valence_.size()); ++x) work.push_back(x);
+    while (!work.empty() && alive_saddles_ > 1) {
+      const int x = work.back();
+      work.pop_back();
+      if (!extremum_alive_[x] || valence_[x] != 1) continue;
+      for (int s : incident_[x])
+        if (saddle_alive_[s] && cancellable(s, x)) {
+          const auto& other = c_.extremum_is_max[x] ? c_.down[s] : c_.up[s];
+          steps.push_back(cancel(s, x, std::abs(c_.saddle_value[s] - c_.extremum_value[x])));
+          for (int z : other) work.push_back(find_root(parent_, z));
+          work.push_back(find_root(parent_, x));
+          break;
+        }
+    }
+    return steps;
+  }
+
+ private:
+  void push(int s, int x) { queue_.push({std::abs(c_.saddle_value[s] - c_.extremum_value[x]), s, x}); }
+
+  // Alive, joined, and by exactly one arc.
+  bool cancellable(int s, int x) {
+    if (!saddle_alive_[s] || !extremum_alive_[x]) return false;
+    const auto& same = c_.extremum_is_max[x] ? c_.up[s] : c_.down[s];
+    const int a = find_root(parent_, same[0]), b = find_root(parent_, same[1]);
+    return (a == x || b == x) && a != b;
+  }
+
+  void set_valence(int x, int value) {
+    low_ += (value <= 2) - (valence_[x] <= 2);
+    valence_[x] = value;
+  }
+
+  Cancellation cancel(int s, int x, double persistence) {
+    const auto& same = c_.extremum_is_max[x] ? c_.up[s] : c_.down[s];
+    const auto& other = c_.extremum_is_max[x] ? c_.down[s] : c_.up[s];
+    const int a = find_root(parent_, same[0]), b = find_root(parent_, same[1]);
     const int y = a == x ? b : a;
     // x's other arcs move to y, the arc s–y disappears, and so do s's other two arcs.
-    set_valence(y, valence[y] + valence[x] - 2);
+    set_valence(y, valence_[y] + valence_[x] - 2);
     set_valence(x, 3);  // dead: no longer counted
     for (int z : other) {
-      const int r = find_root(parent, z);
-      set_valence(r, valence[r] - 1);
+      const int r = find_root(parent_, z);
+      set_valence(r, valence_[r] - 1);
     }
-    saddle_alive[s] = 0;
-    extremum_alive[x] = 0;
-    parent[x] = y;
-    for (int t : incident[x])
-      if (saddle_alive[t]) {
+    saddle_alive_[s] = 0;
+    extremum_alive_[x] = 0;
+    --alive_saddles_;
+    parent_[x] = y;
+    for (int t : incident_[x])
+      if (saddle_alive_[t]) {
         push(t, y);
-        incident[y].push_back(t);
+        incident_[y].push_back(t);
       }
-    std::vector<int>().swap(incident[x]);
-    steps.push_back({s, x, persistence, low});
+    std::vector<int>().swap(incident_[x]);
+    return {s, x, persistence, low_};
   }
-  return steps;
-}
+
+  using Entry = std::tuple<double, int, int>;  // persistence, saddle, extremum
+  const CriticalCells& c_;
+  std::vector<int> parent_, valence_;
+  std::vector<char> saddle_alive_, extremum_alive_;
+  std::vector<std::vector<int>> incident_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
+  int low_ = 0, low_initial_ = 0, alive_saddles_ = 0;
+};
 
 // ---------------------------------------------------------------------------
 // From a discrete gradient to the complex: nodes, arcs, patches, ownership.
@@ -175,6 +228,7 @@ struct Tracer {
   std::vector<int> saddle_node;     // node index of saddle i
   std::vector<int> saddle_halfedge;
   std::vector<char> descending_edge, ascending_edge;  // edges covered by separatrices
+  std::vector<std::vector<int>> arc_faces;           // the triangle strip of each ascending arc
 
   explicit Tracer(const DiscreteGradient& gradient) : g(gradient), mesh(gradient.mesh()), f(gradient.values()) {}
 
@@ -227,14 +281,15 @@ struct Tracer {
     descending_edge.assign(mesh.num_edges(), 0);
     ascending_edge.assign(mesh.num_edges(), 0);
     c.arcs.resize(4 * ns);
+    arc_faces.assign(4 * ns, {});
     for (int i = 0; i < ns; ++i) {
       const int h = saddle_halfedge[i];
       const int w = c.nodes[saddle_node[i]].vertex;
       descending_edge[mesh.edge(h)] = ascending_edge[mesh.edge(h)] = 1;
       c.arcs[4 * i + 0] = descending_arc(i, w, mesh.head(h));
-      c.arcs[4 * i + 1] = ascending_arc(i, w, h);
+      c.arcs[4 * i + 1] = ascending_arc(i, w, h, arc_faces[4 * i + 1]);
       c.arcs[4 * i + 2] = descending_arc(i, w, mesh.tail(h));
-      c.arcs[4 * i + 3] = ascending_arc(i, w, mesh.twin(h));
+      c.arcs[4 * i + 3] = ascending_arc(i, w, mesh.twin(h), arc_faces[4 * i + 3]);
     }
 
     // Counter-clockwise order of the arcs arriving at every extremum.
@@ -312,17 +367,19 @@ struct Tracer {
 
   // The strip of triangles from face(h0) to a maximum, written as the chain of
   // its vertices on the side of w (the strip's left if w = tail(h0)).
-  complex::Arc ascending_arc(int saddle, int w, int h0) {
+  complex::Arc ascending_arc(int saddle, int w, int h0, std::vector<int>& faces) {
     complex::Arc arc;
     const bool left = w == mesh.tail(h0);
     arc.path.push_back(w);
     int t = mesh::TriMesh::face(h0);
+    faces.push_back(t);
     for (int e; (e = g.face_edge(t)) >= 0;) {
       ascending_edge[e] = 1;
       const int out = g.halfedge_in_face(e, t);
       const int side = left ? mesh.head(out) : mesh.tail(out);
       if (side != arc.path.back()) arc.path.push_back(side);
       t = mesh::TriMesh::face(mesh.twin(out));
+      faces.push_back(t);
     }
     const int top = highest_vertex(t);
     if (top != arc.path.back()) arc.path.push_back(top);
@@ -470,64 +527,99 @@ bool add_first_saddle(DiscreteGradient& g, const Tracer& tracer) {
   return true;
 }
 
-// One anti-cancellation for the first extremum of valence ≤ 2 that can be
-// helped: a neighbouring extremum X (across a patch) of valence k ≥ 4 is split
-// along one of the two arcs that bound their common patch, at a vertex where
-// between 2 and k−2 of X's arcs run together, so that the new saddle borders
-// the patch (and the low-valence extremum gains an arc) while neither part of X
-// drops below valence 3. Returns false when no extremum can be helped.
-bool anticancel_once(DiscreteGradient& g, const Complex& c, std::vector<char>& hopeless) {
+// One round of anti-cancellations. For every extremum E of valence ≤ 2, a
+// neighbouring extremum X of the other kind (across a patch, highest valence
+// first) of valence k ≥ 4 is split in two along one of the two arcs that bound
+// their common patch, at a cell where between 2 and k−2 of X's arcs run
+// together: the new saddle borders that patch, so E gains an arc, and neither
+// part of X drops below valence 3. A minimum X is split at a vertex of its
+// descending tree (the vertex becomes a minimum, its edge a saddle); a maximum
+// X at a triangle of its ascending strips (the triangle becomes a maximum, its
+// edge a saddle). Each node takes part in one split per round. Returns the
+// number of splits.
+int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c) {
+  const mesh::TriMesh& mesh = g.mesh();
   const std::vector<int> valence = c.node_valences();
-  const int nn = static_cast<int>(c.nodes.size());
-  // Arcs through each vertex, per extremum: counted along descending (minimum) paths only;
-  // maxima are handled symmetrically through the ascending strips' faces, which
-  // this implementation does not split: only minima are split, helping maxima.
+  const int nn = static_cast<int>(c.nodes.size()), nv = mesh.num_vertices();
+  std::vector<char> is_node(nv, 0), is_extremum(nv, 0), busy(nn, 0);
+  for (const auto& n : c.nodes) {
+    is_node[n.vertex] = 1;
+    is_extremum[n.vertex] |= n.type != NodeType::Saddle;
+  }
+  std::vector<int> count_vertex(nv, 0), count_face(mesh.num_faces(), 0);
+  int splits = 0;
   for (int e = 0; e < nn; ++e) {
-    if (c.nodes[e].type != NodeType::Max || valence[e] > 2 || hopeless[e]) continue;
-    // Neighbouring minima through the patches around e, highest valence first.
-    std::vector<std::pair<int, int>> options;  // (patch, min node)
-    for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)
-      if (c.patches[p].nodes[2] == e) options.push_back({p, c.patches[p].nodes[0]});
-    std::sort(options.begin(), options.end(),
-              [&](const auto& a, const auto& b) { return valence[a.second] > valence[b.second]; });
+    if (c.nodes[e].type == NodeType::Saddle || valence[e] > 2 || busy[e]) continue;
+    const bool split_min = c.nodes[e].type == NodeType::Max;
+    std::vector<std::pair<int, int>> options;  // (patch, neighbour X)
+    for (int p = 0; p < static_cast<int>(c.patches.size()); ++p) {
+      const auto& nodes = c.patches[p].nodes;
+      if (nodes[split_min ? 2 : 0] == e) options.push_back({p, nodes[split_min ? 0 : 2]});
+    }
+    std::stable_sort(options.begin(), options.end(),
+                     [&](const auto& a, const auto& b) { return valence[a.second] > valence[b.second]; });
     for (auto [p, x] : options) {
       const int k = valence[x];
-      if (k < 4) continue;
-      // Count, for every vertex, how many of x's arcs pass through it.
-      const int nv = static_cast<int>(c.vertex_patch.size());
-      std::vector<int> count_at(nv, 0);
-      for (const auto& arc : c.arcs)
-        if (arc.nodes[1] == x)
-          for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) ++count_at[arc.path[i]];
+      if (k < 4 || busy[x]) continue;
       const complex::Patch& patch = c.patches[p];
-      const complex::Arc& side_a = c.arcs[patch.arcs[3]];  // saddle s' → x
-      const complex::Arc& side_b = c.arcs[patch.arcs[0]];  // x → saddle s (stored saddle → x)
-      std::vector<char> on_b(nv, 0), on_a(nv, 0), is_node(nv, 0);
-      for (const auto& n : c.nodes) is_node[n.vertex] = 1;
-      for (int v : side_b.path) on_b[v] = 1;
-      for (int v : side_a.path) on_a[v] = 1;
+      // The two arcs of the patch that end at X: [m, s1, M, s2] has arcs m–s1, s1–M, M–s2, s2–m.
+      const int side_arc[2] = {split_min ? patch.arcs[0] : patch.arcs[1], split_min ? patch.arcs[3] : patch.arcs[2]};
       int best = -1, best_balance = 0;
-      for (const auto* side : {&side_a, &side_b}) {
-        const auto& other = side == &side_a ? on_b : on_a;
-        for (std::size_t i = 1; i + 2 < side->path.size(); ++i) {
-          const int v = side->path[i], u = side->path[i + 1];
-          if (other[v] || is_node[v] || is_node[u] || g.descend(v) != u) continue;
-          const int group = count_at[v];
-          const int balance = std::min(group + 1, k - group + 1);
-          if (group >= 2 && k - group >= 2 && balance > best_balance) {
-            best_balance = balance;
-            best = v;
+      if (split_min) {
+        for (const auto& arc : c.arcs)
+          if (arc.nodes[1] == x)
+            for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) ++count_vertex[arc.path[i]];
+        for (int j = 0; j < 2; ++j) {
+          const auto& path = c.arcs[side_arc[j]].path;
+          const auto& other = c.arcs[side_arc[1 - j]].path;
+          for (std::size_t i = 1; i + 2 < path.size(); ++i) {
+            const int v = path[i], u = path[i + 1];
+            if (is_node[v] || is_extremum[u] || g.descend(v) != u) continue;
+            if (std::find(other.begin(), other.end(), v) != other.end()) continue;  // past the merge
+            const int group = count_vertex[v];
+            const int balance = std::min(group + 1, k - group + 1);
+            if (group >= 2 && k - group >= 2 && balance > best_balance) best_balance = balance, best = v;
           }
         }
+        for (const auto& arc : c.arcs)
+          if (arc.nodes[1] == x)
+            for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) count_vertex[arc.path[i]] = 0;
+        if (best >= 0) g.split_vertex(best);
+      } else {
+        for (int a = 0; a < static_cast<int>(c.arcs.size()); ++a)
+          if (c.arcs[a].nodes[1] == x)
+            for (int t : tracer.arc_faces[a]) ++count_face[t];
+        for (int j = 0; j < 2; ++j) {
+          const auto& faces = tracer.arc_faces[side_arc[j]];
+          const auto& other = tracer.arc_faces[side_arc[1 - j]];
+          for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+            const int t = faces[i], edge = g.face_edge(t);
+            if (edge < 0 || std::find(other.begin(), other.end(), t) != other.end()) continue;
+            const int top = tracer.highest_vertex(t);
+            const int h = mesh.edge_halfedge(edge);
+            int a = mesh.tail(h), b = mesh.head(h);
+            if (lower(g.values(), a, b)) std::swap(a, b);
+            if (a == top || is_extremum[a]) std::swap(a, b);
+            if (is_node[top] || a == top || is_extremum[a]) continue;
+            const int group = count_face[t];
+            const int balance = std::min(group + 1, k - group + 1);
+            if (group >= 2 && k - group >= 2 && balance > best_balance) best_balance = balance, best = t;
+          }
+        }
+        for (int a = 0; a < static_cast<int>(c.arcs.size()); ++a)
+          if (c.arcs[a].nodes[1] == x)
+            for (int t : tracer.arc_faces[a]) count_face[t] = 0;
+        if (best >= 0) g.split_face(best);
       }
       if (best >= 0) {
-        g.split_vertex(best);
-        return true;
+        busy[e] = busy[x] = 1;
+        for (int n : patch.nodes) busy[n] = 1;
+        ++splits;
+        break;
       }
     }
-    hopeless[e] = 1;
   }
-  return false;
+  return splits;
 }
 
 }  // namespace
@@ -555,9 +647,12 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
   // Run the greedy cancellations once up to the largest admissible threshold;
   // each smaller threshold selects a prefix of the same sequence.
   const double largest = options.persistence ? *options.persistence : options.max_threshold;
-  int low_initial = 0;
-  const std::vector<Cancellation> steps = simulate_cancellations(cells, largest * range, low_initial);
-  info.low_valence_before = low_initial;
+  std::vector<Cancellation> steps;
+  {
+    Simplifier trial(cells);
+    info.low_valence_before = trial.low_valence_initial();
+    steps = trial.run(largest * range, steps.max_size());
+  }
   std::size_t chosen = steps.size();
   info.threshold = largest;
   info.automatic = !options.persistence;
@@ -568,7 +663,7 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
     while (base < steps.size() && std::max(running, steps[base].persistence) <= options.min_threshold * range)
       running = std::max(running, steps[base++].persistence);
     chosen = base;
-    int best_low = base == 0 ? low_initial : steps[base - 1].low_valence_after;
+    int best_low = base == 0 ? info.low_valence_before : steps[base - 1].low_valence_after;
     info.threshold = options.min_threshold;
     for (std::size_t k = base; k < steps.size(); ++k) {
       running = std::max(running, steps[k].persistence);
@@ -580,29 +675,38 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
       }
     }
   }
-  for (std::size_t k = 0; k < chosen; ++k) {
-    const int s = steps[k].saddle, x = steps[k].extremum;
+  // Replay the chosen prefix (the order is deterministic), then remove valence-1 extrema.
+  Simplifier simplifier(cells);
+  steps = simplifier.run(std::numeric_limits<double>::infinity(), chosen);
+  if (options.fix_low_valence) {
+    const std::vector<Cancellation> extra = simplifier.cancel_valence_one();
+    steps.insert(steps.end(), extra.begin(), extra.end());
+  }
+  for (const Cancellation& step : steps) {
+    const int s = step.saddle, x = step.extremum;
     if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
     else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
   }
-  info.cancellations = static_cast<int>(chosen);
+  info.cancellations = static_cast<int>(steps.size());
 
-  Tracer tracer(g);
-  Complex c = tracer.build();
+  auto tracer = std::make_unique<Tracer>(g);
+  Complex c = tracer->build();
   if (c.counts().saddle == 0) {
-    if (!add_first_saddle(g, tracer))
+    if (!add_first_saddle(g, *tracer))
       throw NumericalError("the mesh is too coarse for a complex with a saddle (" + std::to_string(mesh.num_vertices()) +
                            " vertices)");
     ++info.anticancellations;
-    c = Tracer(g).build();
+    tracer = std::make_unique<Tracer>(g);
+    c = tracer->build();
   }
   if (options.fix_low_valence) {
-    std::vector<char> hopeless(c.nodes.size() * 2 + 16, 0);
-    for (int round = 0; round < 64; ++round) {
-      hopeless.assign(c.nodes.size(), 0);
-      if (!anticancel_once(g, c, hopeless)) break;
-      ++info.anticancellations;
-      c = Tracer(g).build();
+    constexpr int kRounds = 8;
+    for (int round = 0; round < kRounds; ++round) {
+      const int splits = anticancel_round(g, *tracer, c);
+      if (splits == 0) break;
+      info.anticancellations += splits;
+      tracer = std::make_unique<Tracer>(g);
+      c = tracer->build();
     }
   }
   c.kind = complex::ComplexKind::Primal;
