@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   int k = 0, ncv = 0, max_iterations = 1000;
   std::optional<double> sigma;
   double tolerance = 1e-10;
-  bool binary = false, table = false, no_verify = false;
+  bool binary = false, table = false;
+  std::string verify = "auto";
 
   auto app = cli::make_app("ssq-eigs", "A few eigenpairs of a mesh Laplacian (ARPACK shift-invert)");
   app->add_option("laplacian", laplacian_path,
@@ -132,8 +133,11 @@ int main(int argc, char** argv) {
                   "L - σM factorization: auto (CHOLMOD LDL^T, UMFPACK LU if unstable), ldlt, cholesky, lu")
       ->check(CLI::IsMember({"auto", "ldlt", "cholesky", "lu"}))
       ->capture_default_str();
-  app->add_flag("--no-verify", no_verify,
-                "Skip the Sylvester inertia count that catches missed copies of repeated eigenvalues");
+  app->add_option("--verify", verify,
+                  "Count eigenvalues by Sylvester inertia to catch missed copies of repeated ones: auto (when "
+                  "repeated eigenvalues are found), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
   app->add_option("--export-ply", export_ply, "Also write eigenvector I (0-based) on the mesh as a coloured PLY")
       ->expected(2)
       ->type_name("I OUT.ply");
@@ -227,7 +231,9 @@ int main(int argc, char** argv) {
     options.ncv = ncv;
     options.tolerance = tolerance;
     options.max_iterations = max_iterations;
-    options.verify_count = !no_verify;
+    options.verify = verify == "always"  ? spectral::Verification::Always
+                     : verify == "never" ? spectral::Verification::Never
+                                         : spectral::Verification::Auto;
     options.factorization = factorization == "ldlt"       ? spectral::Factorization::Ldlt
                             : factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
@@ -250,7 +256,7 @@ int main(int argc, char** argv) {
                            {"tolerance", tolerance},
                            {"max_iterations", max_iterations},
                            {"factorization", factorization},
-                           {"verify", !no_verify}};
+                           {"verify", verify}};
     eigs.generator = io::document_header("eigs", 1, "ssq-eigs", parameters)["generator"];
     eigs.solver = {{"method", "arpack-ng dsaupd/dseupd, shift-invert (mode 3)"},
                    {"factorization", result.factorization},

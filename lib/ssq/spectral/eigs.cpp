@@ -386,6 +386,14 @@ int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau, 
   return ldlt.negative_pivots();
 }
 
+// Whether two of the (sorted) eigenvalues coincide to 1e-8 relative.
+bool has_repeated_value(const std::vector<double>& sorted) {
+  const double scale = std::max(std::abs(sorted.front()), std::abs(sorted.back()));
+  for (std::size_t i = 0; i + 1 < sorted.size(); ++i)
+    if (sorted[i + 1] - sorted[i] <= 1e-8 * scale) return true;
+  return false;
+}
+
 // Lanczos finds one vector per eigenspace in exact arithmetic; the copies of
 // a repeated eigenvalue (symmetric shapes) appear only through rounding, so
 // ARPACK can converge while missing some. Inertia counts catch that: between
@@ -470,9 +478,10 @@ EigsResult solve_eigenpairs(const SparseMatrix& L, const SparseMatrix* M, const 
     result.operator_applications += run.operator_applications;
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return run.values(a) < run.values(b); });
-    if (!options.verify_count) break;
+    if (options.verify == Verification::Never) break;
     std::vector<double> sorted(k);
     for (int i = 0; i < k; ++i) sorted[i] = run.values(order[i]);
+    if (options.verify == Verification::Auto && !has_repeated_value(sorted)) break;
     const auto verify_start = Clock::now();
     const int missing = missing_eigenvalues(L, M, sorted, options.sigma, factorized.eigenvalues_below_shift,
                                             result.shift, factorized.ordering);

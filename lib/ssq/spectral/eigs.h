@@ -20,6 +20,8 @@ enum class Factorization {
   LU,        // UMFPACK with partial pivoting; any non-singular L − σM
 };
 
+enum class Verification { Auto, Always, Never };
+
 struct EigsOptions {
   int k = 0;                    // number of eigenpairs wanted
   std::optional<double> sigma;  // none: the k smallest; set: the k nearest sigma (Eq. 4)
@@ -31,7 +33,10 @@ struct EigsOptions {
   // inertia (one or two extra LDLᵀ factorizations) and solve again at
   // machine precision with a larger basis when ARPACK missed copies of a
   // repeated eigenvalue, which Lanczos finds only through rounding.
-  bool verify_count = true;
+  // Auto counts only when the eigenvalues found include a repeated one
+  // (relative gap below 1e-8): the mark of an exactly symmetric mesh, the
+  // only case where copies go missing; generic meshes have simple spectra.
+  Verification verify = Verification::Auto;
 };
 
 struct EigsResult {

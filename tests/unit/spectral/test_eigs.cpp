@@ -231,6 +231,7 @@ TEST_CASE("nearest sigma returns the k eigenvalues closest to sigma", "[spectral
     options.k = 6;
     options.sigma = sigma;
     options.factorization = choice;
+    options.verify = spectral::Verification::Always;  // the inertia probes on both sides of sigma
     const auto near = spectral::solve_eigenpairs(ops.L, &ops.M, options);
     for (int i = 0; i < 6; ++i) CHECK(near.eigenvalues(i) == Approx(expected[i]).epsilon(1e-9));
     check_pairs(ops, near);
