@@ -243,8 +243,9 @@ void add_panel(std::vector<Primitive>& out, const std::vector<int>& index, const
       xs.push_back(index[i]);
       ys.push_back(y[i]);
     }
-  double x_lo = xs.empty() ? 0 : *std::min_element(xs.begin(), xs.end());
-  double x_hi = xs.empty() ? 1 : *std::max_element(xs.begin(), xs.end());
+  // Every panel spans all indices of the table, so that stacked panels line up.
+  double x_lo = index.empty() ? 0 : *std::min_element(index.begin(), index.end());
+  double x_hi = index.empty() ? 1 : *std::max_element(index.begin(), index.end());
   double y_lo = ys.empty() ? 0 : std::min(0.0, *std::min_element(ys.begin(), ys.end()));
   double y_hi = ys.empty() ? 1 : *std::max_element(ys.begin(), ys.end());
   if (!(x_hi > x_lo)) x_hi = x_lo + 1;
@@ -252,7 +253,8 @@ void add_panel(std::vector<Primitive>& out, const std::vector<int>& index, const
   std::vector<double> xt = nice_ticks(x_lo, x_hi, 8), yt = nice_ticks(y_lo, y_hi, 5);
   if (integer_y) yt.erase(std::remove_if(yt.begin(), yt.end(), [](double t) { return t != std::round(t); }), yt.end());
   y_hi = std::max(y_hi, yt.empty() ? y_hi : yt.back());
-  auto px = [&](double x) { return left + (x - x_lo) / (x_hi - x_lo) * (right - left); };
+  const double inset = 8;  // keeps the end points off the axes
+  auto px = [&](double x) { return left + inset + (x - x_lo) / (x_hi - x_lo) * (right - left - 2 * inset); };
   auto py = [&](double v) { return bottom - (v - y_lo) / (y_hi - y_lo) * (bottom - top); };
   for (double t : yt) {
     out.push_back(line({left, py(t)}, {right, py(t)}, grid, 1));
