@@ -264,11 +264,17 @@ struct Tracer {
     for (int e = 0; e < mesh.num_edges(); ++e) {
       if (!g.is_critical_edge(e)) continue;
       const int h = mesh.edge_halfedge(e);
+      // The saddle sits at the higher end of its edge, else at the lower end,
+      // else (both ends are extrema, after heavy cancellation) at a vertex
+      // opposite the edge, from which its arcs step onto the edge.
       int a = mesh.tail(h), b = mesh.head(h);
-      if (lower(f, a, b)) std::swap(a, b);  // a is the higher endpoint
-      if (extremum_at_vertex[a] >= 0) std::swap(a, b);
-      if (extremum_at_vertex[a] >= 0)
-        throw std::logic_error("saddle edge between two extrema at vertices " + std::to_string(a) + ", " + std::to_string(b));
+      if (lower(f, a, b)) std::swap(a, b);
+      int place = -1;
+      for (int candidate : {a, b, mesh.opposite(h), mesh.opposite(mesh.twin(h))})
+        if (place < 0 && extremum_at_vertex[candidate] < 0) place = candidate;
+      if (place < 0)
+        throw std::logic_error("saddle edge " + std::to_string(a) + "-" + std::to_string(b) + " surrounded by extrema");
+      a = place;
       saddle_of_edge[e] = static_cast<int>(saddle_node.size());
       saddle_node.push_back(static_cast<int>(c.nodes.size()));
       saddle_halfedge.push_back(h);
@@ -369,9 +375,19 @@ struct Tracer {
   // its vertices on the side of w (the strip's left if w = tail(h0)).
   complex::Arc ascending_arc(int saddle, int w, int h0, std::vector<int>& faces) {
     complex::Arc arc;
-    const bool left = w == mesh.tail(h0);
     arc.path.push_back(w);
     int t = mesh::TriMesh::face(h0);
+    // Follow the side of the strip where the saddle vertex is; a saddle placed
+    // off its edge steps onto the edge first unless it is a vertex of the strip.
+    bool left = w == mesh.tail(h0);
+    if (w != mesh.tail(h0) && w != mesh.head(h0)) {
+      if (w == mesh.opposite(h0) && g.face_edge(t) >= 0) {
+        left = w == mesh.head(g.halfedge_in_face(g.face_edge(t), t));
+      } else if (w != mesh.opposite(h0)) {
+        arc.path.push_back(mesh.tail(h0));
+        left = true;
+      }
+    }
     faces.push_back(t);
     for (int e; (e = g.face_edge(t)) >= 0;) {
       ascending_edge[e] = 1;

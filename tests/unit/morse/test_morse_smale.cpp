@@ -115,17 +115,19 @@ TEST_CASE("noise is simplified back to the clean critical points", "[morse]") {
 TEST_CASE("degenerate functions give valid complexes", "[morse]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(3);
   const mesh::TriMesh torus = mesh::make_torus(16, 12);
-  for (const mesh::TriMesh* m : {&sphere, &torus}) {
+  const mesh::TriMesh genus3 = mesh::make_genus_surface(3, 5);
+  for (const mesh::TriMesh* m : {&sphere, &torus, &genus3}) {
     const int n = m->num_vertices();
-    std::vector<double> constant(n, 1.0), plateaus(n), steps(n), random(n);
+    std::vector<double> constant(n, 1.0), plateaus(n), steps(n), random(n), random_plateaus(n);
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0, 1);
     for (int v = 0; v < n; ++v) {
       plateaus[v] = std::round(3 * m->V()(v, 0));
       steps[v] = m->V()(v, 2) > 0 ? 1.0 : 0.0;
       random[v] = u(rng);
+      random_plateaus[v] = std::floor(3 * u(rng));  // heavy cancellation: saddles end up between extrema
     }
-    for (const auto* f : {&constant, &plateaus, &steps, &random}) {
+    for (const auto* f : {&constant, &plateaus, &steps, &random, &random_plateaus}) {
       const complex::Complex c = morse::morse_smale_complex(*m, *f);
       REQUIRE_NOTHROW(complex::validate_complex(*m, c));
       require_consistent_ownership(*m, c);
