@@ -1,4 +1,5 @@
 // ssq-dual: mesh + primal complex → quasi-dual complex (§4.3).
+#include <chrono>
 #include <iostream>
 
 #include "cli.h"
@@ -28,7 +29,11 @@ int main(int argc, char** argv) {
     const complex::Complex primal = complex::read_complex(complex_path, mesh);
     if (primal.kind != complex::ComplexKind::Primal)
       throw InputError(io::display_name(complex_path) + ": is a dual complex; ssq-dual needs a primal one");
+    const auto start = std::chrono::steady_clock::now();
     complex::Complex dual = complex::quasi_dual_complex(mesh, primal);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    log::info("quasi-dual: " + std::to_string(dual.nodes.size()) + " nodes, " + std::to_string(dual.patches.size()) +
+              " patches in " + std::to_string(seconds) + " s");
     dual.source["primal_complex"] = io::display_name(complex_path);
     const io::Json document = complex::to_json(
         dual, io::document_header("complex", 1, "ssq-dual", {{"mesh", io::display_name(mesh_path)},

@@ -1,4 +1,5 @@
 // ssq-msc: mesh + eigenvector (or any per-vertex scalar) → Morse–Smale complex (§4.1–4.2).
+#include <chrono>
 #include <iostream>
 #include <optional>
 
@@ -57,10 +58,12 @@ int main(int argc, char** argv) {
     morse::MorseSmaleOptions options;
     options.persistence = persistence;
     options.fix_low_valence = !keep_low_valence;
-    log::Progress progress("Morse-Smale complex");
+    const auto start = std::chrono::steady_clock::now();
     complex::Complex c = morse::morse_smale_complex(mesh, f, options);
     c.source = source;
-    progress.done(std::to_string(c.nodes.size()) + " nodes, " + std::to_string(c.patches.size()) + " patches");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    log::info("complex: " + std::to_string(c.nodes.size()) + " nodes, " + std::to_string(c.patches.size()) +
+              " patches in " + std::to_string(seconds) + " s");
 
     io::Json parameters = {{"mesh", io::display_name(mesh_path)}, {"persistence", persistence ? io::Json(*persistence) : io::Json()},
                            {"keep_low_valence", keep_low_valence}};
