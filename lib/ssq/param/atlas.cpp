@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "ssq/util/errors.h"
+#include "ssq/util/log.h"
 
 namespace ssq::param {
 namespace {
@@ -162,16 +163,24 @@ class Builder {
 
   // +1: A is right of B looking along (u → v), −1: left, 0: cannot tell
   // walking this way. pa/pb: index of v in each path, da/db: step direction.
-  int decide(int a, int b, int u, int v, int pa, int da, int pb, int db) const {
+  // Where the decision fell is reported through `stop` (if given): the
+  // positions of v in both paths and whether the node order decided.
+  struct Stop {
+    int pa = -1, pb = -1;
+    bool by_node = false;
+  };
+  int decide(int a, int b, int u, int v, int pa, int da, int pb, int db, Stop* stop = nullptr) const {
     const auto& A = c_.arcs[a].path;
     const auto& B = c_.arcs[b].path;
     const int na = static_cast<int>(A.size()), nb = static_cast<int>(B.size());
     for (int guard = 0; guard < na + nb; ++guard) {
       const int xa = pa + da >= 0 && pa + da < na ? A[pa + da] : -1;
       const int xb = pb + db >= 0 && pb + db < nb ? B[pb + db] : -1;
+      if (stop) *stop = {pa, pb, false};
       if (xa >= 0 && xb >= 0 && xa != xb)
         return ccw_offset(mesh_, v, u, xa) < ccw_offset(mesh_, v, u, xb) ? +1 : -1;
       if (xa < 0 && xb < 0) {
+        if (stop) stop->by_node = true;
         // Both end at this node vertex: the patches' cyclic order decides.
         // Counter-clockwise around v the left one (seen walking in) comes first.
         const int end_a = 2 * a + (da > 0 ? 1 : 0), end_b = 2 * b + (db > 0 ? 1 : 0);
@@ -197,6 +206,51 @@ class Builder {
                B.along ? -1 : 1);
     if (r != 0) return r < 0;
     return A.arc < B.arc;
+  }
+
+  // Arcs that cross where a merged stretch ends (the order at one end of the
+  // stretch contradicts the other) are untangled by exchanging their tails
+  // beyond the crossing vertex, which is possible when they lead to the same
+  // node. Returns true when it changed an arc (indexing must then be redone).
+  bool uncross(complex::Complex& c) {
+    for (int e = 0; e < mesh_.num_edges(); ++e) {
+      const auto& list = edge_arcs[e];
+      const int h = mesh_.edge_halfedge(e), t = mesh_.tail(h), hd = mesh_.head(h);
+      for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t j = i + 1; j < list.size(); ++j) {
+          const ArcOnEdge &A = list[i], &B = list[j];
+          if (A.along != B.along) continue;
+          const int d = A.along ? 1 : -1;
+          Stop fwd, bwd;
+          const int rf = decide(A.arc, B.arc, t, hd, A.along ? A.step + 1 : A.step, d, B.along ? B.step + 1 : B.step,
+                                d, &fwd);
+          const int rb = decide(A.arc, B.arc, hd, t, A.along ? A.step : A.step + 1, -d, B.along ? B.step : B.step + 1,
+                                -d, &bwd);
+          if (rf == 0 || rb == 0 || rf != rb) continue;  // consistent (rb counts from the other side)
+          // Exchange the tails at a divergence end whose side leads to a common node.
+          auto& pa = c.arcs[A.arc].path;
+          auto& pb = c.arcs[B.arc].path;
+          for (int which = 0; which < 2; ++which) {
+            const Stop& s = which == 0 ? fwd : bwd;
+            const int dir = which == 0 ? d : -d;  // direction along the paths towards that end
+            if (s.by_node) continue;
+            const int end = dir > 0 ? 1 : 0;
+            if (c.arcs[A.arc].nodes[end] != c.arcs[B.arc].nodes[end]) continue;
+            std::vector<int> na, nb;
+            if (dir > 0) {
+              na.assign(pa.begin(), pa.begin() + s.pa + 1), na.insert(na.end(), pb.begin() + s.pb + 1, pb.end());
+              nb.assign(pb.begin(), pb.begin() + s.pb + 1), nb.insert(nb.end(), pa.begin() + s.pa + 1, pa.end());
+            } else {
+              na.assign(pb.begin(), pb.begin() + s.pb), na.insert(na.end(), pa.begin() + s.pa, pa.end());
+              nb.assign(pa.begin(), pa.begin() + s.pa), nb.insert(nb.end(), pb.begin() + s.pb, pb.end());
+            }
+            pa = std::move(na);
+            pb = std::move(nb);
+            return true;
+          }
+        }
+    }
+    return false;
   }
 
   void sort_edges() {
@@ -228,11 +282,42 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
     : mesh_(&mesh), complex_(complex) {
   if (!mesh.is_closed()) throw InputError(source + ": the parameterization needs a closed mesh");
   if (complex.patches.empty()) throw InputError(source + ": the complex has no patches");
-  const int nv = mesh.num_vertices(), nf = mesh.num_faces(), nh = mesh.num_halfedges();
+  try {
+    build_from_arcs(source);
+    build_gauges(source);
+  } catch (const InputError& e) {
+    // Arc chains that contradict the patches (e.g. a chain drawn on the wrong
+    // side of a triangle strip near a node) cannot cut the faces; the
+    // complex's vertex ownership still tells which patch each face is in.
+    log::warning(std::string(e.what()) + "; charting the patches from the complex's vertex ownership instead");
+    complex_ = complex;
+    build_from_ownership(source);
+    build_gauges(source);
+  }
+}
+
+void Atlas::reset_vertex_data() {
+  const int nv = mesh_->num_vertices(), nh = mesh_->num_halfedges();
+  vertex_patch_.assign(nv, 0);
+  for (const auto& node : complex_.nodes) vertex_patch_[node.vertex] = -1;
+  gauge_.assign(nh, Transition{});
+  corner_point_.assign(nh, Eigen::Vector2d::Zero());
+  corner_node_.assign(nh, -1);
+}
+
+void Atlas::build_from_arcs(const std::string& source) {
+  const mesh::TriMesh& mesh = *mesh_;
+  const int nf = mesh.num_faces(), nh = mesh.num_halfedges();
+  reset_vertex_data();
   Builder b(mesh, complex_, source);
-  b.index_arcs();
   b.glue_sides(sides_);
   b.order_arc_ends(sides_);
+  b.index_arcs();
+  for (int untangled = 0; b.uncross(complex_); ++untangled) {
+    if (untangled > 4 * static_cast<int>(complex_.arcs.size()))
+      throw InputError(source + ": arcs cross and cannot be untangled");
+    b.index_arcs();
+  }
   b.sort_edges();
 
   // Face frames from the arcs, then flood fill across arc-free edges.
@@ -288,11 +373,6 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
   }
 
   // Node vertices and their corner points.
-  vertex_patch_.assign(nv, 0);
-  for (const auto& node : complex_.nodes) vertex_patch_[node.vertex] = -1;
-  gauge_.assign(nh, Transition{});
-  corner_point_.assign(nh, Eigen::Vector2d::Zero());
-  corner_node_.assign(nh, -1);
   for (int c = 0; c < nh; ++c) {
     const int n = mesh.tail(c);
     if (vertex_patch_[n] >= 0) continue;
@@ -327,6 +407,106 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
     if (found_arc < 0) throw InputError(b.where(n) + "a node vertex without arcs");
   }
 
+}
+
+void Atlas::build_from_ownership(const std::string& source) {
+  const mesh::TriMesh& mesh = *mesh_;
+  const int nv = mesh.num_vertices(), nf = mesh.num_faces(), nh = mesh.num_halfedges();
+  reset_vertex_data();
+  Builder b(mesh, complex_, source);
+  b.glue_sides(sides_);
+  const auto& owner = complex_.vertex_patch;
+  const int num_patches = static_cast<int>(complex_.patches.size());
+  if (static_cast<int>(owner.size()) != nv) throw InputError(source + ": vertex_patch has the wrong size");
+  merged_chain_.assign(mesh.num_edges(), {});
+  edge_transition_.assign(nh, Transition{});
+  // Face label: the patch owning most of its regular vertices.
+  face_patch_.assign(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    int votes[3] = {-1, -1, -1};
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.F()(f, k);
+      if (vertex_patch_[v] >= 0 && owner[v] >= 0 && owner[v] < num_patches) votes[k] = owner[v];
+    }
+    for (int k = 0; k < 3 && face_patch_[f] < 0; ++k)
+      if (votes[k] >= 0 && (votes[k] == votes[(k + 1) % 3] || votes[k] == votes[(k + 2) % 3])) face_patch_[f] = votes[k];
+    for (int k = 0; k < 3 && face_patch_[f] < 0; ++k) face_patch_[f] = votes[k];
+  }
+  for (bool changed = true; changed;) {  // faces of node vertices only: from a neighbour
+    changed = false;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3 && face_patch_[f] < 0; ++k) {
+        const int g = TriMesh::face(mesh.twin(3 * f + k));
+        if (face_patch_[g] >= 0) face_patch_[f] = face_patch_[g], changed = true;
+      }
+  }
+  for (int f = 0; f < nf; ++f)
+    if (face_patch_[f] < 0) throw InputError(source + ": face " + std::to_string(f) + " lies in no patch");
+  // Arcs through each vertex, to tell apart several sides shared by the same two patches.
+  std::vector<std::vector<int>> arcs_at(nv);
+  for (int a = 0; a < static_cast<int>(complex_.arcs.size()); ++a)
+    for (int v : complex_.arcs[a].path) arcs_at[v].push_back(a);
+  auto nearest_arc = [&](int h, const std::vector<int>& candidates) {
+    std::vector<int> frontier{mesh.tail(h), mesh.head(h)};
+    std::vector<char> seen(nv, 0);
+    for (int v : frontier) seen[v] = 1;
+    for (int radius = 0; radius < 8 && !frontier.empty(); ++radius) {
+      for (int v : frontier)
+        for (int a : arcs_at[v])
+          for (std::size_t i = 0; i < candidates.size(); ++i)
+            if (candidates[i] == a) return static_cast<int>(i);
+      std::vector<int> next;
+      for (int v : frontier)
+        for (int w : mesh.one_ring(v))
+          if (!seen[w]) seen[w] = 1, next.push_back(w);
+      frontier.swap(next);
+    }
+    return 0;
+  };
+  for (int e = 0; e < mesh.num_edges(); ++e) {
+    const int h = mesh.edge_halfedge(e), t = mesh.twin(h);
+    const int alpha = face_patch_[TriMesh::face(h)], beta = face_patch_[TriMesh::face(t)];
+    if (alpha == beta) continue;
+    std::vector<Transition> options;
+    std::vector<int> option_arcs;
+    for (int k = 0; k < 4; ++k)
+      if (sides_[4 * alpha + k].neighbour == beta) {
+        options.push_back(sides_[4 * alpha + k].to_this);
+        option_arcs.push_back(complex_.patches[alpha].arcs[k]);
+      }
+    if (options.empty())  // across a degenerate patch in between
+      for (int k = 0; k < 4 && options.empty(); ++k) {
+        const PatchSide& first = sides_[4 * alpha + k];
+        for (int k2 = 0; k2 < 4 && options.empty(); ++k2)
+          if (sides_[4 * first.neighbour + k2].neighbour == beta) {
+            options.push_back(first.to_this * sides_[4 * first.neighbour + k2].to_this);
+            option_arcs.push_back(complex_.patches[alpha].arcs[k]);
+          }
+      }
+    if (options.empty())
+      throw InputError(source + ": at mesh vertex " + std::to_string(mesh.tail(h)) + ": patches " +
+                       std::to_string(alpha) + " and " + std::to_string(beta) + " touch but are not glued");
+    edge_transition_[h] = options[options.size() == 1 ? 0 : nearest_arc(h, option_arcs)];
+    edge_transition_[t] = edge_transition_[h].inverse();
+  }
+  for (int c = 0; c < nh; ++c) {
+    const int n = mesh.tail(c);
+    if (vertex_patch_[n] >= 0) continue;
+    const int p = face_patch_[TriMesh::face(c)];
+    int corner = -1;
+    for (int k = 0; k < 4 && corner < 0; ++k)
+      if (complex_.nodes[complex_.patches[p].nodes[k]].vertex == n) corner = k;
+    if (corner < 0)
+      throw InputError(source + ": at mesh vertex " + std::to_string(n) + ": patch " + std::to_string(p) +
+                       " reaches this node but has no corner there");
+    corner_point_[c] = square_corner(corner);
+    corner_node_[c] = complex_.patches[p].nodes[corner];
+  }
+}
+
+void Atlas::build_gauges(const std::string& source) {
+  const mesh::TriMesh& mesh = *mesh_;
+  const int nv = mesh.num_vertices();
   // Regular vertices: own chart = the frame of the face of the patch with the
   // largest angle share (the complex's ownership rule), gauges around the fan.
   uv_.assign(nv, Eigen::Vector2d::Zero());
@@ -352,7 +532,7 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
       const Transition g = edge_transition_[h] * gauge_[prev_h];
       if (i == d) {
         if (!same(g, gauge_[h]))
-          throw InputError(b.where(v) + "the charts do not close around this vertex (an arc ends or crosses here)");
+          throw InputError(source + ": at mesh vertex " + std::to_string(v) + ": the charts do not close around this vertex (an arc ends or crosses here)");
       } else {
         gauge_[h] = g;
       }

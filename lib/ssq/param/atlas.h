@@ -26,6 +26,7 @@
 // Swapping a vertex into another chart (§5.2.1) is a change of gauge at that
 // vertex; relocating a node (§5.2.2) re-gauges one vertex fan.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "ssq/complex/complex.h"
@@ -92,6 +93,10 @@ class Atlas {
   Eigen::Vector2d node_point_from(int v, int n) const;
 
  private:
+  void reset_vertex_data();
+  void build_from_arcs(const std::string& source);
+  void build_from_ownership(const std::string& source);
+  void build_gauges(const std::string& source);
   void change_chart(int v, int patch, const Transition& S);
 
   const mesh::TriMesh* mesh_;

@@ -10,6 +10,7 @@
 #include <map>
 #include <queue>
 #include <string>
+#include <tuple>
 
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
@@ -413,6 +414,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   ParamSolver solver;
   std::unique_ptr<Atlas> best;
   Distortion best_distortion;
+  int best_merged = 0;
   log::Progress progress("relaxing");
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     IterationRecord record;
@@ -426,13 +428,16 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     const ChartLocator locator(mesh, charts, side_gluings(*atlas));
     const auto traced = trace_arcs(*atlas, locator);
     record.merged_edges = count_merged_edges(mesh, traced);
-    // Better = fewer flipped triangles, then lower distortion.
-    const bool improved = !best || record.distortion.flipped < best_distortion.flipped ||
-                          (record.distortion.flipped == best_distortion.flipped &&
-                           record.distortion.mean < best_distortion.mean * (1 - 1e-4));
+    // Better = fewer flipped triangles, then fewer merged arc edges, then lower distortion.
+    const auto rank = [](const Distortion& d, int merged) { return std::make_tuple(d.flipped, merged); };
+    const bool improved =
+        !best || rank(record.distortion, record.merged_edges) < rank(best_distortion, best_merged) ||
+        (rank(record.distortion, record.merged_edges) == rank(best_distortion, best_merged) &&
+         record.distortion.mean < best_distortion.mean * (1 - 1e-4));
     if (improved) {
       best = std::make_unique<Atlas>(*atlas);
       best_distortion = record.distortion;
+      best_merged = record.merged_edges;
     }
     if (improved && options.relocate) record.relocations = relocate_nodes(*atlas, weights, traced);
     result.iterations.push_back(record);
