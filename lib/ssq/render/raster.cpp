@@ -39,11 +39,12 @@ inline bool visible(const DepthBuffer* depth, int x, int y, double z, double off
 // Coverage of the segments of a polyline at every sample they touch, combined
 // by maximum so that joints are not darker than the rest.
 template <typename Visit>
-void polyline_coverage(const Image& image, const ScreenPoints& points, double width, Visit&& visit) {
+void polyline_coverage(const Image& image, const Eigen::Vector3d* points, std::size_t count, double width,
+                       Visit&& visit) {
   double half = width / 2;
-  for (std::size_t i = 0; i + 1 < points.size() || (points.size() == 1 && i == 0); ++i) {
+  for (std::size_t i = 0; i + 1 < count || (count == 1 && i == 0); ++i) {
     const Eigen::Vector3d& a = points[i];
-    const Eigen::Vector3d& b = points.size() == 1 ? points[i] : points[i + 1];
+    const Eigen::Vector3d& b = count == 1 ? points[i] : points[i + 1];
     int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x(), b.x()) - half - 1)));
     int x1 = std::min(image.width() - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + half + 1)));
     int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - half - 1)));
@@ -68,9 +69,11 @@ DepthBuffer::DepthBuffer(int width, int height)
       triangle_(static_cast<std::size_t>(width) * height, -1) {}
 
 void rasterize_triangles(const ScreenPoints& points, const std::vector<std::array<int, 3>>& triangles,
-                         DepthBuffer& buffer) {
+                         DepthBuffer& buffer, const std::vector<int>* subset) {
   const int W = buffer.width(), H = buffer.height();
-  for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+  const int count = static_cast<int>(subset ? subset->size() : triangles.size());
+  for (int i = 0; i < count; ++i) {
+    const int t = subset ? (*subset)[i] : i;
     const Eigen::Vector3d* p[3] = {&points[triangles[t][0]], &points[triangles[t][1]], &points[triangles[t][2]]};
     double area = edge(p[0]->x(), p[0]->y(), p[1]->x(), p[1]->y(), p[2]->x(), p[2]->y());
     if (!(std::abs(area) > 0)) continue;  // edge-on or degenerate: covers no sample centre robustly
@@ -124,21 +127,21 @@ Eigen::Vector3d barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 
 void draw_segment(Image& image, const DepthBuffer* depth, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                   const LineStyle& style) {
-  draw_polyline(image, depth, ScreenPoints{a, b}, style);
+  // One segment has no joints to merge.
+  const Eigen::Vector3d ends[2] = {a, b};
+  polyline_coverage(image, ends, 2, style.width, [&](int x, int y, double coverage, double z) {
+    if (visible(depth, x, y, z, style.depth_offset)) image.blend(x, y, style.color, static_cast<float>(coverage));
+  });
 }
 
 void draw_polyline(Image& image, const DepthBuffer* depth, const ScreenPoints& points, const LineStyle& style) {
-  if (points.empty()) return;
-  // Short polylines (the common case: one mesh edge) need no merging of joints.
   if (points.size() <= 2) {
-    polyline_coverage(image, points, style.width, [&](int x, int y, double coverage, double z) {
-      if (visible(depth, x, y, z, style.depth_offset)) image.blend(x, y, style.color, static_cast<float>(coverage));
-    });
+    if (!points.empty()) draw_segment(image, depth, points.front(), points.back(), style);
     return;
   }
   std::unordered_map<long long, float> coverage_at;
   std::vector<long long> order;  // first-touch order keeps the result deterministic
-  polyline_coverage(image, points, style.width, [&](int x, int y, double coverage, double z) {
+  polyline_coverage(image, points.data(), points.size(), style.width, [&](int x, int y, double coverage, double z) {
     if (!visible(depth, x, y, z, style.depth_offset)) return;
     long long key = static_cast<long long>(y) * image.width() + x;
     auto [it, inserted] = coverage_at.emplace(key, static_cast<float>(coverage));

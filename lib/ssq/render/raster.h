@@ -37,8 +37,9 @@ using ScreenPoints = std::vector<Eigen::Vector3d>;
 // Draws every triangle whose sample centres (x + ½, y + ½) it covers, with a
 // top-left fill rule so that a shared edge is drawn exactly once. Depth is
 // interpolated linearly (orthographic). Ties keep the earlier triangle.
+// With `subset`, only those triangles (ids into `triangles`) are drawn.
 void rasterize_triangles(const ScreenPoints& points, const std::vector<std::array<int, 3>>& triangles,
-                         DepthBuffer& buffer);
+                         DepthBuffer& buffer, const std::vector<int>* subset = nullptr);
 
 // Barycentric coordinates of the sample centre (x, y) in triangle (a, b, c).
 Eigen::Vector3d barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, int x,

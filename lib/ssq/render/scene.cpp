@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/mesh/prepare.h"
@@ -145,14 +146,38 @@ class TileRenderer {
     Image tile(width_, height_, options_.background);
     std::vector<char> node_visible(layers_.complex ? layers_.complex->nodes.size() : 0, 0);
     constexpr int kBandRows = 32;  // output rows per band
+    const int num_bands = (height_ + kBandRows - 1) / kBandRows;
+    const double band_samples = static_cast<double>(kBandRows) * ss_;
+    // Triangles and wire edges listed under every band their screen extent touches (with the line's half width).
+    auto bin = [&](std::vector<std::vector<int>>& bands, int id, std::initializer_list<int> vertices, double pad) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int v : vertices) {
+        lo = std::min(lo, screen_[v].y());
+        hi = std::max(hi, screen_[v].y());
+      }
+      if (!(hi >= -pad) || !(lo <= height_ * ss_ + pad)) return;  // off the tile (or not finite)
+      int b0 = std::max(0, static_cast<int>(std::floor((lo - pad) / band_samples)));
+      int b1 = std::min(num_bands - 1, static_cast<int>(std::floor((hi + pad) / band_samples)));
+      for (int b = b0; b <= b1; ++b) bands[b].push_back(id);
+    };
+    band_triangles_.assign(num_bands, {});
+    for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
+      const auto& tri = mesh_.triangles[t];
+      bin(band_triangles_, t, {tri[0], tri[1], tri[2]}, 1);
+    }
+    band_edges_.assign(layers_.wire ? num_bands : 0, {});
+    if (layers_.wire)
+      for (int e = 0; e < static_cast<int>(mesh_.edges.size()); ++e)
+        bin(band_edges_, e, {mesh_.edges[e][0], mesh_.edges[e][1]}, wire_width() + 2);
     band_.resize(screen_.size());
-    for (int y0 = 0; y0 < height_; y0 += kBandRows) {
+    for (int y0 = 0, band = 0; y0 < height_; y0 += kBandRows, ++band) {
+      band_index_ = band;
       const int rows = std::min(kBandRows, height_ - y0);
       const Eigen::Vector3d shift(0, static_cast<double>(y0) * ss_, 0);
       for (std::size_t v = 0; v < screen_.size(); ++v) band_[v] = screen_[v] - shift;
       depth_ = DepthBuffer(width_ * ss_, rows * ss_);
       image_ = Image(width_ * ss_, rows * ss_, options_.background);
-      rasterize_triangles(band_, mesh_.triangles, depth_);
+      rasterize_triangles(band_, mesh_.triangles, depth_, &band_triangles_[band]);
       shade_surface();
       draw_lines();
       mark_visible_nodes(node_visible);
@@ -257,6 +282,8 @@ class TileRenderer {
       }
   }
 
+  double wire_width() const { return std::max(1.0, 0.35 * line_px_) * ss_; }  // in samples
+
   // A point clearly behind the surface at its own sample. Mesh edges with
   // both ends hidden are skipped: they are short, so at most a sliver of them
   // could show, and skipping halves the cost of a closed mesh's wireframe.
@@ -269,9 +296,11 @@ class TileRenderer {
   void draw_lines() {
     const auto& P = band_;
     if (layers_.wire) {
-      LineStyle wire{kWire, std::max(1.0, 0.35 * line_px_) * ss_, depth_offset_};
-      for (const auto& e : mesh_.edges)
+      LineStyle wire{kWire, wire_width(), depth_offset_};
+      for (int id : band_edges_[band_index_]) {
+        const auto& e = mesh_.edges[id];
         if (!hidden(P[e[0]]) || !hidden(P[e[1]])) draw_segment(image_, &depth_, P[e[0]], P[e[1]], wire);
+      }
     }
     if (layers_.complex) {
       LineStyle arc{kArc, line_px_ * ss_, depth_offset_};
@@ -313,6 +342,8 @@ class TileRenderer {
   double line_px_;
   ScreenPoints screen_;  // vertices in tile samples
   ScreenPoints band_;    // the same, relative to the current band
+  int band_index_ = 0;
+  std::vector<std::vector<int>> band_triangles_, band_edges_;
   DepthBuffer depth_;    // of the current band
   Image image_;          // of the current band, supersampled
   ViewGeometry geometry_;
@@ -349,7 +380,11 @@ RenderMesh make_render_mesh(const mesh::PolygonSoup& soup, const std::string& so
     if (mesh.render_vertex[v] == 0) mesh.render_vertex[v] = used++;
   mesh.V.resize(used, 3);
   for (int v = 0; v < nv; ++v)
-    if (mesh.render_vertex[v] >= 0) mesh.V.row(mesh.render_vertex[v]) = soup.V.row(v);
+    if (mesh.render_vertex[v] >= 0) {
+      if (!soup.V.row(v).allFinite())
+        throw InputError(source + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+      mesh.V.row(mesh.render_vertex[v]) = soup.V.row(v);
+    }
   std::vector<std::uint64_t> edge_keys;  // (min << 32) | max, sorted and unique below
   for (const auto& face : soup.faces) {
     const int n = static_cast<int>(face.size());

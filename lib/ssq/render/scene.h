@@ -26,7 +26,7 @@ struct RenderMesh {
 };
 
 // \throw InputError "<source>: ..." for a mesh with no faces, indices out of
-// range or faces with fewer than three vertices.
+// range, faces with fewer than three vertices or non-finite used coordinates.
 RenderMesh make_render_mesh(const mesh::PolygonSoup& soup, const std::string& source);
 
 // The fingerprint derived files of this mesh carry (mesh::fingerprint of the

@@ -296,6 +296,63 @@ std::vector<Primitive> layout(const SpectrumTable& table, int width, int height)
   return out;
 }
 
+// A 5×7 bitmap font for the PNG plot's labels: digits, signs and the lower-case
+// letters of the axis titles. Each glyph is seven rows, bit 4 the leftmost column.
+struct Glyph {
+  char c;
+  unsigned char rows[7];
+};
+constexpr Glyph kFont[] = {
+    {'0', {0x0e, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0e}}, {'1', {0x04, 0x0c, 0x04, 0x04, 0x04, 0x04, 0x0e}},
+    {'2', {0x0e, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1f}}, {'3', {0x1f, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0e}},
+    {'4', {0x02, 0x06, 0x0a, 0x12, 0x1f, 0x02, 0x02}}, {'5', {0x1f, 0x10, 0x1e, 0x01, 0x01, 0x11, 0x0e}},
+    {'6', {0x06, 0x08, 0x10, 0x1e, 0x11, 0x11, 0x0e}}, {'7', {0x1f, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
+    {'8', {0x0e, 0x11, 0x11, 0x0e, 0x11, 0x11, 0x0e}}, {'9', {0x0e, 0x11, 0x11, 0x0f, 0x01, 0x02, 0x0c}},
+    {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0c, 0x0c}}, {'-', {0x00, 0x00, 0x00, 0x1f, 0x00, 0x00, 0x00}},
+    {'+', {0x00, 0x04, 0x04, 0x1f, 0x04, 0x04, 0x00}}, {'a', {0x00, 0x00, 0x0e, 0x01, 0x0f, 0x11, 0x0f}},
+    {'c', {0x00, 0x00, 0x0e, 0x10, 0x10, 0x11, 0x0e}}, {'d', {0x01, 0x01, 0x0d, 0x13, 0x11, 0x11, 0x0f}},
+    {'e', {0x00, 0x00, 0x0e, 0x11, 0x1f, 0x10, 0x0e}}, {'g', {0x00, 0x0f, 0x11, 0x11, 0x0f, 0x01, 0x0e}},
+    {'i', {0x04, 0x00, 0x0c, 0x04, 0x04, 0x04, 0x0e}}, {'l', {0x0c, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0e}},
+    {'n', {0x00, 0x00, 0x16, 0x19, 0x11, 0x11, 0x11}}, {'o', {0x00, 0x00, 0x0e, 0x11, 0x11, 0x11, 0x0e}},
+    {'p', {0x00, 0x00, 0x1e, 0x11, 0x1e, 0x10, 0x10}}, {'r', {0x00, 0x00, 0x16, 0x19, 0x10, 0x10, 0x10}},
+    {'s', {0x00, 0x00, 0x0e, 0x10, 0x0e, 0x01, 0x1e}}, {'t', {0x08, 0x08, 0x1c, 0x08, 0x08, 0x09, 0x06}},
+    {'u', {0x00, 0x00, 0x11, 0x11, 0x11, 0x13, 0x0d}}, {'v', {0x00, 0x00, 0x11, 0x11, 0x11, 0x0a, 0x04}},
+    {'x', {0x00, 0x00, 0x11, 0x0a, 0x04, 0x0a, 0x11}},
+};
+
+const Glyph* glyph(char c) {
+  for (const Glyph& g : kFont)
+    if (g.c == c) return &g;
+  return nullptr;  // drawn as a space
+}
+
+// Text with its baseline at `at`, anchored at its start, middle or end; vertical
+// text reads bottom to top with `at` on its (rotated) baseline.
+void draw_text(Image& image, const Eigen::Vector2d& at, const std::string& text, double size, const Color& color,
+               const std::string& anchor, bool vertical) {
+  const int scale = std::max(1, static_cast<int>(std::lround(size / 8)));
+  const double advance = 6.0 * scale, width = advance * static_cast<double>(text.size()) - scale;
+  double start = anchor == "end" ? -width : anchor == "middle" ? -width / 2 : 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const Glyph* g = glyph(text[i]);
+    if (!g) continue;
+    for (int row = 0; row < 7; ++row)
+      for (int col = 0; col < 5; ++col) {
+        if (!(g->rows[row] >> (4 - col) & 1)) continue;
+        // Offsets of this font pixel along and across the baseline.
+        const double along = start + advance * static_cast<double>(i) + col * scale;
+        const double above = (7 - row) * scale;
+        for (int dy = 0; dy < scale; ++dy)
+          for (int dx = 0; dx < scale; ++dx) {
+            const double u = along + dx, v = above - dy;
+            const int x = static_cast<int>(std::floor(vertical ? at.x() - v : at.x() + u));
+            const int y = static_cast<int>(std::floor(vertical ? at.y() - u : at.y() - v));
+            if (x >= 0 && y >= 0 && x < image.width() && y < image.height()) image.blend(x, y, color, 1);
+          }
+      }
+  }
+}
+
 }  // namespace
 
 SpectrumTable read_spectrum_table(const std::string& path) {
@@ -403,6 +460,7 @@ Image spectrum_image(const SpectrumTable& table, int width, int height, const Co
       draw_polyline(image, nullptr, points, style);
     }
     if (p.kind == Primitive::Dot) draw_disc(image, nullptr, at(p.points[0]), p.width, p.color, p.color, 0, 0);
+    if (p.kind == Primitive::Text) draw_text(image, p.points[0], p.text, p.width, p.color, p.anchor, p.vertical);
   }
   return image;
 }

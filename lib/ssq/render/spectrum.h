@@ -2,7 +2,7 @@
 // The spectrum plot (the paper's Fig. 4): eigenvalue against index and, where
 // known, the number of critical points of each eigenfunction's complex against
 // index. Drawn as a list of primitives that becomes SVG text or, through the
-// rasterizer's lines, a PNG (without text labels).
+// rasterizer's lines and a small bitmap font, a PNG.
 #include <string>
 #include <vector>
 

@@ -4,6 +4,7 @@
 
 #include "render/render_fixtures.h"
 #include "ssq/render/raster.h"
+#include "ssq/util/errors.h"
 
 using namespace ssq;
 
@@ -118,4 +119,44 @@ TEST_CASE("the z-buffer keeps the nearest surface", "[render]") {
   render::DepthBuffer reversed(10, 10);
   render::rasterize_triangles(points, {{3, 4, 5}, {0, 1, 2}}, reversed);
   CHECK(reversed.triangle(2, 2) == 0);
+}
+
+TEST_CASE("faces are two-sided and back faces are tinted", "[render]") {
+  const render::RenderMesh grid = test::render_mesh_of(mesh::make_grid(5));  // z = 0, normal +z
+  render::RenderOptions options = coverage_options({0, 0}, 64);
+  const render::Color front = render::render(grid, {}, options).color(32, 32);
+  options.views = {{180, 0}};
+  const render::Color back = render::render(grid, {}, options).color(32, 32);
+  CHECK(front.a == 1);
+  CHECK(back.a == 1);  // drawn from behind too
+  CHECK(std::abs(front.r - front.b) < 0.05f);  // neutral grey in front
+  CHECK(back.r > back.g + 0.1f);               // warm tint behind
+  CHECK(back.g > back.b + 0.1f);
+}
+
+TEST_CASE("meshes that cannot be drawn are refused", "[render]") {
+  mesh::PolygonSoup soup = test::cube_soup();
+  soup.V(3, 1) = std::nan("");
+  CHECK_THROWS_AS(render::make_render_mesh(soup, "nan.obj"), InputError);
+  soup = test::cube_soup();
+  soup.faces.push_back({0, 1});
+  CHECK_THROWS_AS(render::make_render_mesh(soup, "edge.obj"), InputError);
+  soup = test::cube_soup();
+  soup.faces.push_back({0, 1, 8});
+  CHECK_THROWS_AS(render::make_render_mesh(soup, "range.obj"), InputError);
+  soup.faces.clear();
+  CHECK_THROWS_AS(render::make_render_mesh(soup, "empty.obj"), InputError);
+  // Unused vertices are dropped, keeping the order of the others (as mesh::prepare_mesh numbers them).
+  soup = test::cube_soup();
+  soup.V.conservativeResize(9, 3);
+  soup.V.row(8) = soup.V.row(0);
+  soup.V.row(0) << 5, 5, 5;
+  for (auto& face : soup.faces)
+    for (int& v : face)
+      if (v == 0) v = 8;
+  const render::RenderMesh m = render::make_render_mesh(soup, "unused.obj");
+  CHECK(m.V.rows() == 8);
+  CHECK(m.render_vertex[0] == -1);
+  CHECK(m.render_vertex[8] == 7);
+  CHECK(render::per_render_vertex(m, {9, 1, 2, 3, 4, 5, 6, 7, 8})[0] == 1);
 }
