@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app->add_option("--range", range, "Colour-map range LO,HI [default: symmetric about 0 for eigenvectors, "
                                     "min,max for value files]");
   app->add_option("--complex", complex_path, "Complex (ssq-complex JSON): arcs, nodes by type, patches tinted");
-  app->add_option("--param", param_path, "Parameterization (JSON with per-vertex vertex_patch and uv): chart checkers");
+  app->add_option("--param", param_path, "Parameterization (ssq-param JSON of ssq-relax): (s,t) checkers of every chart, flips in red");
   app->add_option("--checker", checker, "Checker cells per unit of the chart coordinates s and t")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
