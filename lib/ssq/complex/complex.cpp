@@ -189,6 +189,38 @@ void validate_complex(const mesh::TriMesh& mesh, const Complex& c, const std::st
   }
 }
 
+std::vector<std::array<int, 2>> arc_patches(const Complex& c) {
+  std::vector<std::array<int, 2>> sides(c.arcs.size(), {{-1, -1}});
+  for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)
+    for (int k = 0; k < 4; ++k) {
+      const int a = c.patches[p].arcs[k];
+      sides[a][c.arcs[a].nodes[0] == c.patches[p].nodes[k] ? 0 : 1] = p;
+    }
+  return sides;
+}
+
+std::vector<std::vector<Corner>> corners_around_nodes(const Complex& c) {
+  // Corner k of a patch spans counter-clockwise from its leaving arc arcs[k] to
+  // its arriving arc arcs[k-1]; the next corner around the node leaves along that arc.
+  std::vector<std::vector<Corner>> unordered(c.nodes.size()), ordered(c.nodes.size());
+  for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)
+    for (int k = 0; k < 4; ++k) unordered[c.patches[p].nodes[k]].push_back({p, k});
+  for (std::size_t n = 0; n < c.nodes.size(); ++n) {
+    const auto& list = unordered[n];
+    if (list.empty()) continue;
+    std::map<int, std::size_t> by_leaving;
+    for (std::size_t i = 0; i < list.size(); ++i) by_leaving[c.patches[list[i].patch].arcs[list[i].k]] = i;
+    std::size_t at = 0;
+    for (std::size_t step = 0; step < list.size(); ++step) {
+      ordered[n].push_back(list[at]);
+      const auto it = by_leaving.find(c.patches[list[at].patch].arcs[(list[at].k + 3) % 4]);
+      if (it == by_leaving.end()) break;
+      at = it->second;
+    }
+  }
+  return ordered;
+}
+
 namespace {
 
 io::Json counts_json(const CriticalCounts& c) { return io::Json{{"min", c.min}, {"max", c.max}, {"saddle", c.saddle}}; }

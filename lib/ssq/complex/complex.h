@@ -78,6 +78,20 @@ struct Complex {
   std::vector<int> node_valences() const;
 };
 
+// The two patches beside each arc: [0] uses it from nodes[0] to nodes[1]
+// (the patch on its left), [1] the other way (on its right).
+// \pre validate_complex holds.
+std::vector<std::array<int, 2>> arc_patches(const Complex& complex);
+
+// A patch corner: patch id and corner index k (patches[patch].nodes[k] is the node).
+struct Corner {
+  int patch = -1, k = -1;
+};
+// For every node, its patch corners in counter-clockwise order around it
+// (seen from outside); their number is the node's valence.
+// \pre validate_complex holds.
+std::vector<std::vector<Corner>> corners_around_nodes(const Complex& complex);
+
 // Checks every invariant that makes the complex usable by the later stages,
 // for a closed mesh of Euler characteristic χ:
 //  * nodes reference distinct-type-consistent vertices in range; node vertices

@@ -41,6 +41,27 @@ TEST_CASE("complex documents round-trip and validate against the schema", "[comp
   REQUIRE_THROWS_AS(io::parse_document(text.substr(0, text.size() / 2), "doc", "complex"), InputError);
 }
 
+TEST_CASE("arcs have a patch on each side and corners go round every node", "[complex]") {
+  const mesh::TriMesh torus = mesh::make_torus(40, 40);
+  const complex::Complex c = torus_complex(torus, 15);
+  const auto sides = complex::arc_patches(c);
+  for (const auto& s : sides) {
+    REQUIRE(s[0] >= 0);
+    REQUIRE(s[1] >= 0);
+  }
+  const auto corners = complex::corners_around_nodes(c);
+  const std::vector<int> valence = c.node_valences();
+  for (std::size_t n = 0; n < c.nodes.size(); ++n) {
+    REQUIRE(static_cast<int>(corners[n].size()) == valence[n]);
+    // Consecutive corners share an arc: the one arriving in the first leaves from the next.
+    for (std::size_t i = 0; i < corners[n].size(); ++i) {
+      const auto& a = corners[n][i];
+      const auto& b = corners[n][(i + 1) % corners[n].size()];
+      REQUIRE(c.patches[a.patch].arcs[(a.k + 3) % 4] == c.patches[b.patch].arcs[b.k]);
+    }
+  }
+}
+
 TEST_CASE("validate_complex catches broken complexes", "[complex]") {
   const mesh::TriMesh torus = mesh::make_torus(24, 16);
   const complex::Complex good = torus_complex(torus, 7);
