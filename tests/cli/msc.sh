@@ -58,6 +58,8 @@ expect_status 2 ssq-msc torus.obj E.json -o bad.json                    # no --v
 expect_status 2 ssq-msc torus.obj -o bad.json                           # neither input
 head -n 100 f15.txt > short.txt
 expect_status 65 ssq-msc torus.obj --scalar short.txt -o bad.json       # too few values
+head -c 5000 E.json > truncated.eigs.json
+expect_status 65 ssq-msc torus.obj truncated.eigs.json --vector 3 -o bad.json  # truncated eigen file
 head -c 2000 C.json > truncated.json
 expect_status 65 ssq-dual torus.obj truncated.json -o bad.json          # truncated JSON
 expect_status 65 ssq-dual sphere.obj C.json -o bad.json                 # complex of another mesh
