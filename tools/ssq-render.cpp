@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   std::string size = "1024x1024", view, range, background = "white", format, mesh_format = "auto";
   int vector = -1, isolines = 0, views = 1, antialias = 2, checker = 8;
   double line_width = 0;
-  bool wire = false, flat = false, unlit = false;
+  bool wire = false, flat = false, unlit = false, mass_adjusted = false;
 
   auto app = cli::make_app("ssq-render", "Pictures of a mesh with its eigenfunction, complex, parameterization "
                                          "or wireframe (PNG), and spectrum plots (SVG or PNG)");
@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   app->add_option("--spectrum", spectrum_path, "Plot eigenvalue against index from an ssq-eigs file or a band "
                                                "table (CSV index,eigenvalue,critical_points or JSON)");
   app->add_option("--counts", counts_path, "With --spectrum: band table whose critical_points are plotted too");
+  app->add_flag("--mass-adjusted", mass_adjusted, "With --spectrum: plot the band table's mass-adjusted eigenvalues");
   app->add_option("--format", format, "Output format png or svg [default: from the extension of -o, else png]")
       ->check(CLI::IsMember({"png", "svg"}));
   app->add_option("--mesh-format", mesh_format, "Input mesh format: auto, obj, off, ply")->capture_default_str();
@@ -85,13 +86,14 @@ int main(int argc, char** argv) {
       if (!mesh_path.empty() || !scalar_path.empty() || !complex_path.empty() || !param_path.empty() || wire)
         throw UsageError("--spectrum draws a plot, not a mesh: give no mesh or layers with it");
       render::SpectrumTable table = render::read_spectrum_table(spectrum_path);
+      if (mass_adjusted) render::use_mass_adjusted(table, io::display_name(spectrum_path));
       if (!counts_path.empty()) render::merge_counts(table, render::read_spectrum_table(counts_path));
       io::write_file_atomically(output, format == "svg" ? render::spectrum_svg(table, int(w), int(h), background_color)
                                                         : render::encode_png(render::spectrum_image(
                                                               table, int(w), int(h), background_color)));
       return;
     }
-    if (!counts_path.empty()) throw UsageError("--counts needs --spectrum");
+    if (!counts_path.empty() || mass_adjusted) throw UsageError("--counts and --mass-adjusted need --spectrum");
     if (mesh_path.empty()) throw UsageError("a mesh (or --spectrum) is required");
     if (format == "svg") throw UsageError("mesh pictures are PNG only; SVG is for --spectrum");
     if (vector >= 0 && scalar_path.empty()) throw UsageError("--vector needs --scalar EIGS.json");

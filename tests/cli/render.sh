@@ -105,6 +105,9 @@ ssq-render --spectrum E.json --counts bands.csv -o spectrum2.svg
 ssq-render --spectrum bands.csv --size 500x300 -o spectrum.png
 is_png spectrum.png
 ssq-render --spectrum E.json --format svg -o - | grep -q '<svg' || fail "SVG on stdout"
+printf 'index,eigenvalue,mass_adjusted_eigenvalue,critical_points\n1,2,0.5,4\n2,6,1.5,6\n' > coarse.csv
+ssq-render --spectrum coarse.csv --mass-adjusted -o adjusted.svg
+grep -q '>mass-adjusted eigenvalue<' adjusted.svg || fail "--mass-adjusted not labelled"
 
 # Refusals: exit status, one message, nothing on stdout, no output file.
 refuse() {  # CODE args...
@@ -139,5 +142,7 @@ refuse 2 --spectrum E.json sphere.obj
 refuse 2 sphere.obj --format svg
 echo 'index,eigenvalue' > empty.csv
 refuse 65 --spectrum empty.csv
+refuse 65 --spectrum E.json --mass-adjusted
+refuse 2 sphere.obj --mass-adjusted
 no_leftovers
 echo "render: ok"

@@ -37,12 +37,13 @@ bool parse_number(const std::string& text, double& value) {
   return end == t.c_str() + t.size() && std::isfinite(value);
 }
 
-enum Column { kIndex, kEigenvalue, kCount, kOther };
+enum Column { kIndex, kEigenvalue, kCount, kMassAdjusted, kOther };
 
 Column column_of(const std::string& name) {
   std::string n = lower(trim(name));
   if (n == "index" || n == "i" || n == "vector") return kIndex;
   if (n == "eigenvalue" || n == "lambda" || n == "eigenvalues") return kEigenvalue;
+  if (n == "mass_adjusted_eigenvalue" || n == "mass_adjusted_eigenvalues" || n == "mass_adjusted") return kMassAdjusted;
   if (n == "critical_points" || n == "count" || n == "critical_point_count" || n == "criticalpoints") return kCount;
   return kOther;
 }
@@ -78,7 +79,7 @@ SpectrumTable parse_csv(const std::string& text, const std::string& source) {
       continue;
     }
     first = false;
-    double index = static_cast<double>(table.index.size()), lambda = NAN, count = -1;
+    double index = static_cast<double>(table.index.size()), lambda = NAN, count = -1, adjusted = NAN;
     for (std::size_t k = 0; k < cells.size() && k < columns.size(); ++k) {
       if (columns[k] == kOther) continue;
       double x;
@@ -88,6 +89,7 @@ SpectrumTable parse_csv(const std::string& text, const std::string& source) {
         fail(source, "line " + std::to_string(line_number) + ": '" + trim(cells[k]) + "' is not a number");
       if (columns[k] == kIndex) index = x;
       if (columns[k] == kEigenvalue) lambda = x;
+      if (columns[k] == kMassAdjusted) adjusted = x;
       if (columns[k] == kCount) {
         count = x;
         has_counts = true;
@@ -97,24 +99,30 @@ SpectrumTable parse_csv(const std::string& text, const std::string& source) {
     table.index.push_back(static_cast<int>(index));
     table.eigenvalue.push_back(lambda);
     table.critical_points.push_back(static_cast<int>(count));
+    table.mass_adjusted.push_back(adjusted);
   }
   if (!has_counts) table.critical_points.clear();
+  if (std::find(columns.begin(), columns.end(), kMassAdjusted) == columns.end()) table.mass_adjusted.clear();
   return table;
 }
 
 SpectrumTable parse_json_rows(const io::Json& rows, const std::string& source) {
   SpectrumTable table;
-  bool has_counts = false;
+  bool has_counts = false, has_adjusted = false;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const io::Json& row = rows[i];
     if (!row.is_object()) fail(source, "row " + std::to_string(i) + " is not an object");
     int index = static_cast<int>(i), count = -1;
-    double lambda = NAN;
+    double lambda = NAN, adjusted = NAN;
     for (const auto& [key, value] : row.items()) {
       Column c = column_of(key);
       if (c == kOther || !value.is_number()) continue;
       if (c == kIndex) index = value.get<int>();
       if (c == kEigenvalue) lambda = value.get<double>();
+      if (c == kMassAdjusted) {
+        adjusted = value.get<double>();
+        has_adjusted = true;
+      }
       if (c == kCount) {
         count = value.get<int>();
         has_counts = true;
@@ -124,8 +132,10 @@ SpectrumTable parse_json_rows(const io::Json& rows, const std::string& source) {
     table.index.push_back(index);
     table.eigenvalue.push_back(lambda);
     table.critical_points.push_back(count);
+    table.mass_adjusted.push_back(adjusted);
   }
   if (!has_counts) table.critical_points.clear();
+  if (!has_adjusted) table.mass_adjusted.clear();
   return table;
 }
 
@@ -138,10 +148,12 @@ SpectrumTable parse_json_table(const io::Json& doc, const std::string& source) {
   const io::Json* lambdas = nullptr;
   const io::Json* counts = nullptr;
   const io::Json* indices = nullptr;
+  const io::Json* adjusted = nullptr;
   for (const auto& [key, value] : doc.items()) {
     if (!value.is_array()) continue;
     Column c = column_of(key);
     if (c == kEigenvalue) lambdas = &value;
+    if (c == kMassAdjusted) adjusted = &value;
     if (c == kCount) counts = &value;
     if (c == kIndex) indices = &value;
   }
@@ -151,6 +163,7 @@ SpectrumTable parse_json_table(const io::Json& doc, const std::string& source) {
     table.index.push_back(indices && i < indices->size() ? (*indices)[i].get<int>() : static_cast<int>(i));
     table.eigenvalue.push_back((*lambdas)[i].get<double>());
     if (counts) table.critical_points.push_back(i < counts->size() ? (*counts)[i].get<int>() : -1);
+    if (adjusted) table.mass_adjusted.push_back(i < adjusted->size() ? (*adjusted)[i].get<double>() : NAN);
   }
   return table;
 }
@@ -186,6 +199,7 @@ struct Primitive {
   std::string text;   // for Text
   std::string anchor = "middle";
   bool vertical = false;
+  double max_length = 0;  // text squeezed to this length when longer; 0: no limit
 };
 
 Primitive line(Eigen::Vector2d a, Eigen::Vector2d b, const Color& color, double width) {
@@ -274,6 +288,7 @@ void add_panel(std::vector<Primitive>& out, const std::vector<int>& index, const
   out.push_back(curve);
   for (const auto& p : curve.points) out.push_back(dot(p, color, 3));
   out.push_back(label({left - 52, (top + bottom) / 2}, axis, 13, y_label, "middle", true));
+  out.back().max_length = bottom - top;
   if (!x_label.empty()) out.push_back(label({(left + right) / 2, bottom + 38}, axis, 13, x_label));
 }
 
@@ -284,14 +299,14 @@ std::vector<Primitive> layout(const SpectrumTable& table, int width, int height)
   const double left = 78, right = width - 20, top = 20, bottom = height - 50;
   const Color blue{0.13f, 0.40f, 0.67f, 1}, red{0.70f, 0.09f, 0.17f, 1};
   if (!counts) {
-    add_panel(out, table.index, table.eigenvalue, left, top, right, bottom, "eigenvalue", "index", blue, false);
+    add_panel(out, table.index, table.eigenvalue, left, top, right, bottom, table.value_label, "index", blue, false);
     return out;
   }
   std::vector<double> count(table.critical_points.size());
   for (std::size_t i = 0; i < count.size(); ++i)
     count[i] = table.critical_points[i] >= 0 ? table.critical_points[i] : NAN;
   double middle = (top + bottom) / 2;
-  add_panel(out, table.index, table.eigenvalue, left, top, right, middle - 30, "eigenvalue", "", blue, false);
+  add_panel(out, table.index, table.eigenvalue, left, top, right, middle - 30, table.value_label, "", blue, false);
   add_panel(out, table.index, count, left, middle + 10, right, bottom, "critical points", "index", red, true);
   return out;
 }
@@ -312,7 +327,8 @@ constexpr Glyph kFont[] = {
     {'+', {0x00, 0x04, 0x04, 0x1f, 0x04, 0x04, 0x00}}, {'a', {0x00, 0x00, 0x0e, 0x01, 0x0f, 0x11, 0x0f}},
     {'c', {0x00, 0x00, 0x0e, 0x10, 0x10, 0x11, 0x0e}}, {'d', {0x01, 0x01, 0x0d, 0x13, 0x11, 0x11, 0x0f}},
     {'e', {0x00, 0x00, 0x0e, 0x11, 0x1f, 0x10, 0x0e}}, {'g', {0x00, 0x0f, 0x11, 0x11, 0x0f, 0x01, 0x0e}},
-    {'i', {0x04, 0x00, 0x0c, 0x04, 0x04, 0x04, 0x0e}}, {'l', {0x0c, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0e}},
+    {'i', {0x04, 0x00, 0x0c, 0x04, 0x04, 0x04, 0x0e}}, {'j', {0x02, 0x00, 0x06, 0x02, 0x02, 0x12, 0x0c}},
+    {'m', {0x00, 0x00, 0x1a, 0x15, 0x15, 0x11, 0x11}}, {'l', {0x0c, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0e}},
     {'n', {0x00, 0x00, 0x16, 0x19, 0x11, 0x11, 0x11}}, {'o', {0x00, 0x00, 0x0e, 0x11, 0x11, 0x11, 0x0e}},
     {'p', {0x00, 0x00, 0x1e, 0x11, 0x1e, 0x10, 0x10}}, {'r', {0x00, 0x00, 0x16, 0x19, 0x10, 0x10, 0x10}},
     {'s', {0x00, 0x00, 0x0e, 0x10, 0x0e, 0x01, 0x1e}}, {'t', {0x08, 0x08, 0x1c, 0x08, 0x08, 0x09, 0x06}},
@@ -329,8 +345,9 @@ const Glyph* glyph(char c) {
 // Text with its baseline at `at`, anchored at its start, middle or end; vertical
 // text reads bottom to top with `at` on its (rotated) baseline.
 void draw_text(Image& image, const Eigen::Vector2d& at, const std::string& text, double size, const Color& color,
-               const std::string& anchor, bool vertical) {
-  const int scale = std::max(1, static_cast<int>(std::lround(size / 8)));
+               const std::string& anchor, bool vertical, double max_length) {
+  int scale = std::max(1, static_cast<int>(std::lround(size / 8)));
+  while (scale > 1 && max_length > 0 && 6.0 * scale * static_cast<double>(text.size()) > max_length) --scale;
   const double advance = 6.0 * scale, width = advance * static_cast<double>(text.size()) - scale;
   double start = anchor == "end" ? -width : anchor == "middle" ? -width / 2 : 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -389,6 +406,12 @@ SpectrumTable read_spectrum_table(const std::string& path) {
   return table;
 }
 
+void use_mass_adjusted(SpectrumTable& table, const std::string& source) {
+  if (table.mass_adjusted.empty()) fail(source, "has no mass_adjusted_eigenvalue column");
+  table.eigenvalue = table.mass_adjusted;
+  table.value_label = "mass-adjusted eigenvalue";
+}
+
 void merge_counts(SpectrumTable& spectrum, const SpectrumTable& counts) {
   std::map<int, int> count_of;
   for (std::size_t i = 0; i < counts.index.size() && i < counts.critical_points.size(); ++i)
@@ -440,6 +463,9 @@ std::string spectrum_svg(const SpectrumTable& table, int width, int height, cons
             << num(p.width) << "\" fill=\"" << hex(p.color) << "\" text-anchor=\"" << p.anchor << '"';
         if (p.vertical)
           svg << " transform=\"rotate(-90 " << num(p.points[0].x()) << ' ' << num(p.points[0].y()) << ")\"";
+        // About 0.6 em per character in a sans-serif font: squeeze labels that would not fit.
+        if (p.max_length > 0 && 0.6 * p.width * static_cast<double>(p.text.size()) > p.max_length)
+          svg << " textLength=\"" << num(p.max_length) << "\" lengthAdjust=\"spacingAndGlyphs\"";
         svg << '>' << xml_escape(p.text) << "</text>\n";
         break;
     }
@@ -460,7 +486,7 @@ Image spectrum_image(const SpectrumTable& table, int width, int height, const Co
       draw_polyline(image, nullptr, points, style);
     }
     if (p.kind == Primitive::Dot) draw_disc(image, nullptr, at(p.points[0]), p.width, p.color, p.color, 0, 0);
-    if (p.kind == Primitive::Text) draw_text(image, p.points[0], p.text, p.width, p.color, p.anchor, p.vertical);
+    if (p.kind == Primitive::Text) draw_text(image, p.points[0], p.text, p.width, p.color, p.anchor, p.vertical, p.max_length);
   }
   return image;
 }

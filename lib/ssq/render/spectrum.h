@@ -13,13 +13,21 @@ namespace ssq::render {
 struct SpectrumTable {
   std::vector<int> index;
   std::vector<double> eigenvalue;
-  std::vector<int> critical_points;  // empty, or one per row with −1 where unknown
+  std::vector<int> critical_points;   // empty, or one per row with −1 where unknown
+  std::vector<double> mass_adjusted;  // empty, or one per row (NaN where unknown): λ scaled by the vertex fraction
+  std::string value_label = "eigenvalue";
 };
+
+// Plots the mass-adjusted eigenvalues (the paper's Fig. 4, comparable across
+// resolutions) instead of the eigenvalues. \throw InputError "<source>: ..."
+// when the table has none.
+void use_mass_adjusted(SpectrumTable& table, const std::string& source);
 
 // Reads any of: an ssq-eigs document (eigenvalue i has index i); a CSV with
 // columns index,eigenvalue[,critical_points] (an optional header names the
-// columns, in any order; "lambda" and "count" are accepted too); a JSON table —
-// an array of objects with those keys, an object holding such an array, or an
+// columns, in any order; "lambda" and "count" are accepted too, and
+// "mass_adjusted_eigenvalue" is kept); a JSON table — an array of objects with
+// those keys, an object holding such an array (the "rows" of ssq-band), or an
 // object of parallel arrays "index"/"eigenvalues"/"critical_points".
 // \throw InputError "<file>: ..." for anything else.
 SpectrumTable read_spectrum_table(const std::string& path);

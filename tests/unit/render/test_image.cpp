@@ -75,6 +75,17 @@ TEST_CASE("band tables are read from CSV and JSON", "[render]") {
   CHECK(t.eigenvalue[1] == 2.5);
   CHECK(t.critical_points == std::vector<int>{2, 6, -1});
 
+  CHECK(t.mass_adjusted.empty());
+  CHECK_THROWS_AS(render::use_mass_adjusted(t, csv), InputError);
+  const std::string band = write_temp(
+      "band.json", R"({"format": "ssq-band", "rows": [{"index": 1, "eigenvalue": 4.0, "mass_adjusted_eigenvalue": 1.0,
+                     "critical_points": 4}, {"index": 2, "eigenvalue": 8.0, "mass_adjusted_eigenvalue": 2.0,
+                     "critical_points": 6}]})");
+  t = render::read_spectrum_table(band);
+  render::use_mass_adjusted(t, band);
+  CHECK(t.eigenvalue == std::vector<double>{1.0, 2.0});
+  CHECK(t.value_label == "mass-adjusted eigenvalue");
+
   const std::string reordered = write_temp("reordered.csv", "# a comment\ncount,lambda,index\n8,1.5,4\n");
   t = render::read_spectrum_table(reordered);
   CHECK(t.index == std::vector<int>{4});
