@@ -144,10 +144,14 @@ ComplexLayer complex_layer_from_document(const io::Json& document, const std::st
 }
 
 ComplexLayer read_complex_layer(const std::string& path, const std::string& fingerprint, int num_vertices) {
-  std::string source = io::display_name(path);
-  io::Json document = io::read_document(path, "complex");
+  const std::string source = io::display_name(path);
+  const std::string bytes = io::read_file(path);
+  // An ssq-param document carries the relaxed complex as its member "complex".
+  const io::Json peek = io::Json::parse(bytes, nullptr, false);
+  const bool param = peek.is_object() && peek.value("format", "") == "ssq-param";
+  const io::Json document = io::parse_document(bytes, source, param ? "param" : "complex");
   try {
-    return complex_layer_from_document(document, source, fingerprint, num_vertices);
+    return complex_layer_from_document(param ? document.at("complex") : document, source, fingerprint, num_vertices);
   } catch (const io::Json::exception& e) {  // a shape the schema let through but we cannot use
     fail(source, e.what());
   }

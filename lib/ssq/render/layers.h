@@ -52,6 +52,7 @@ struct ComplexLayer {
 // vertices, arcs whose path does not start and end at their nodes.
 ComplexLayer complex_layer_from_document(const io::Json& document, const std::string& source,
                                          const std::string& fingerprint, int num_vertices);
+// Reads an ssq-complex document, or the relaxed complex inside an ssq-param document.
 ComplexLayer read_complex_layer(const std::string& path, const std::string& fingerprint, int num_vertices);
 
 // Chart coordinates of a parameterization over the complex. Per vertex: v has
