@@ -1,8 +1,10 @@
 // ssq-eigs: Laplacian (and mass) matrices → a few eigenpairs, §3.1–3.2.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <malloc.h>
 #include <optional>
 
 #include "cli.h"
@@ -30,6 +32,13 @@ std::string seconds(std::chrono::steady_clock::time_point start) {
 std::string metadata_value(const io::MatrixFile& file, const std::string& key) {
   auto it = file.metadata.find(key);
   return it == file.metadata.end() ? "" : it->second;
+}
+
+// A "symmetric" Matrix Market file stores one triangle, so only "general" ones need checking.
+bool declared_symmetric(const std::string& bytes) {
+  std::string banner = bytes.substr(0, bytes.find('\n'));
+  std::transform(banner.begin(), banner.end(), banner.begin(), [](unsigned char c) { return std::tolower(c); });
+  return banner.find(" symmetric") != std::string::npos;
 }
 
 // Symmetric up to rounding: the files of ssq-laplace are symmetric by
@@ -103,6 +112,12 @@ std::string format_eigenvector_ply(const mesh::TriMesh& mesh, const Eigen::Vecto
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning it to the kernel:
+  // the solver allocates and frees many blocks of n doubles, and each page
+  // handed back and taken again costs a page fault (a sixth of the run at 50k
+  // vertices on a virtual machine).
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   std::string laplacian_path = "-", mass_path, output = "-", factorization = "auto", export_mesh;
   std::vector<std::string> export_ply;
   int k = 0, ncv = 0, max_iterations = 1000;
@@ -189,15 +204,18 @@ int main(int argc, char** argv) {
     if (metadata_value(stiffness, "kind") == "mass")
       throw InputError(l_name + ": is a mass matrix (%ssq kind=mass); give the stiffness matrix first and the mass "
                                 "with --mass");
-    require_symmetric(stiffness.matrix, l_name);
+    if (!declared_symmetric(input)) require_symmetric(stiffness.matrix, l_name);
     const int n = static_cast<int>(stiffness.matrix.rows());
     const std::string fingerprint = metadata_value(stiffness, "fingerprint");
 
     std::optional<io::MatrixFile> mass;
     std::string m_name;
+    bool mass_symmetric = false;
     if (!mass_path.empty()) {
       m_name = io::display_name(mass_path);
-      mass = io::read_matrix_market(mass_path);
+      const std::string mass_bytes = io::read_file(mass_path);
+      mass = io::parse_matrix_market(mass_bytes, m_name);
+      mass_symmetric = declared_symmetric(mass_bytes);
       require_square(mass->matrix, m_name);
       if (mass->matrix.rows() != n)
         throw InputError(m_name + ": mass matrix is " + std::to_string(mass->matrix.rows()) + " x " +
@@ -209,7 +227,7 @@ int main(int argc, char** argv) {
       if (!fingerprint.empty() && !mass_fingerprint.empty() && fingerprint != mass_fingerprint)
         throw InputError(m_name + ": made from another mesh than " + l_name + " (fingerprint " + mass_fingerprint +
                          ", but " + l_name + " has " + fingerprint + ")");
-      require_symmetric(mass->matrix, m_name);
+      if (!mass_symmetric) require_symmetric(mass->matrix, m_name);
       const Eigen::VectorXd diagonal = mass->matrix.diagonal();
       for (int i = 0; i < n; ++i)
         if (!(diagonal(i) > 0))
@@ -238,7 +256,7 @@ int main(int argc, char** argv) {
                             : factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
                                                         : spectral::Factorization::Auto;
-    const spectral::EigsResult result =
+    spectral::EigsResult result =
         spectral::solve_eigenpairs(stiffness.matrix, mass ? &mass->matrix : nullptr, options);
 
     spectral::EigenFile eigs;
@@ -247,7 +265,7 @@ int main(int argc, char** argv) {
     eigs.which = sigma ? "nearest" : "smallest";
     eigs.sigma = result.shift;
     eigs.eigenvalues = result.eigenvalues;
-    eigs.vectors = result.vectors;
+    eigs.vectors = std::move(result.vectors);
     eigs.residuals = result.residuals;
     io::Json parameters = {{"k", k},
                            {"sigma", sigma ? io::Json(*sigma) : io::Json(nullptr)},

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <vector>
 
 #include "ssq/util/errors.h"
@@ -221,6 +222,20 @@ std::string arpack_message(int info) {
   }
 }
 
+// L − σM, or L − σI for the standard problem.
+SparseMatrix shifted_matrix(const SparseMatrix& L, const SparseMatrix* M, double sigma) {
+  SparseMatrix A;
+  if (M) {
+    A = L - sigma * *M;
+  } else {
+    SparseMatrix identity(L.rows(), L.cols());
+    identity.setIdentity();
+    A = L - sigma * identity;
+  }
+  A.makeCompressed();
+  return A;
+}
+
 // Normwise backward error of one solve, ‖Ax − b‖∞ / (‖A‖∞‖x‖∞ + ‖b‖∞): LDLᵀ
 // without pivoting can be unstable on an indefinite matrix, and this is
 // how we find out.
@@ -229,11 +244,10 @@ double backward_error(const SparseMatrix& A, const ShiftedInverse& inverse) {
   Eigen::VectorXd x(A.rows());
   inverse.solve(b.data(), x.data());
   const Eigen::Map<const Eigen::VectorXd> bv(b.data(), A.rows());
-  double norm_a = 0;
   Eigen::VectorXd row_sums = Eigen::VectorXd::Zero(A.rows());
   for (int c = 0; c < A.outerSize(); ++c)
     for (SparseMatrix::InnerIterator it(A, c); it; ++it) row_sums(it.row()) += std::abs(it.value());
-  norm_a = row_sums.maxCoeff();
+  const double norm_a = row_sums.maxCoeff();
   return (A * x - bv).lpNorm<Eigen::Infinity>() / (norm_a * x.lpNorm<Eigen::Infinity>() + bv.lpNorm<Eigen::Infinity>());
 }
 
@@ -247,15 +261,7 @@ struct Factorized {
 
 Factorized factorize(const SparseMatrix& L, const SparseMatrix* M, double sigma, Factorization choice,
                      bool smallest) {
-  SparseMatrix A;
-  if (M) {
-    A = L - sigma * *M;
-  } else {
-    SparseMatrix identity(L.rows(), L.cols());
-    identity.setIdentity();
-    A = L - sigma * identity;
-  }
-  A.makeCompressed();
+  SparseMatrix A = shifted_matrix(L, M, sigma);
   const std::string shifted = "L - sigma*" + std::string(M ? "M" : "I") + " (sigma = " + format_number(sigma) + ")";
   const std::string not_psd = " so L is not positive semi-definite and has no well-defined smallest eigenvalues; "
                               "give --sigma to ask for the eigenvalues nearest a value";
@@ -371,15 +377,7 @@ LanczosRun run_lanczos(const ShiftedInverse& inverse, const SparseMatrix* M, int
 // Number of eigenvalues below τ by Sylvester's law of inertia (negative
 // pivots of the LDLᵀ of L − τM); -1 when that factorization is not reliable.
 int eigenvalues_below(const SparseMatrix& L, const SparseMatrix* M, double tau, const std::vector<int>& ordering) {
-  SparseMatrix A;
-  if (M) {
-    A = L - tau * *M;
-  } else {
-    SparseMatrix identity(L.rows(), L.cols());
-    identity.setIdentity();
-    A = L - tau * identity;
-  }
-  A.makeCompressed();
+  const SparseMatrix A = shifted_matrix(L, M, tau);
   CholmodInverse ldlt(false);
   if (!ldlt.factorize(A, ordering.empty() ? nullptr : &ordering) || backward_error(A, ldlt) > kMaxBackwardError)
     return -1;
