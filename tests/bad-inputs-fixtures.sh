@@ -18,3 +18,19 @@ make_bad_input_fixtures() {
   printf '%%%%MatrixMarket matrix coordinate real general\n99999999 99999999 999999999999\n1 1 1\n' > huge.mtx
   printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 4\n' > repeated.quad.obj
 }
+
+# Fixtures of ssq-relax and ssq-remesh: a quasi-dual complex of the 40×40 torus and its parameterization.
+make_relax_fixtures() {
+  ssq-generate torus -o torus40.obj
+  ssq-laplace -q torus40.obj -o torus40.L.mtx --mass torus40.M.mtx
+  ssq-eigs -q torus40.L.mtx --mass torus40.M.mtx -k 20 -o torus40.eigs
+  ssq-msc -q torus40.obj torus40.eigs --vector 16 -o torus40.primal.json
+  ssq-dual -q torus40.obj torus40.primal.json -o torus40.dual.json
+  ssq-relax -q torus40.obj torus40.dual.json -o torus40.param.json
+}
+# Run them with the others.
+eval "$(declare -f make_bad_input_fixtures | sed '1s/make_bad_input_fixtures/make_core_bad_input_fixtures/')"
+make_bad_input_fixtures() {
+  make_core_bad_input_fixtures
+  make_relax_fixtures
+}

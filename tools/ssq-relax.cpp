@@ -43,10 +43,11 @@ int main(int argc, char** argv) {
               std::to_string(result.merged_edges) + " merged arc edges after " +
               std::to_string(result.iterations.size()) + " iterations" +
               (result.converged ? "" : " (iteration limit reached)"));
-    if (!best_effort && (!result.converged || result.distortion.flipped > 0 || result.merged_edges > 0))
+    if (!best_effort && (!result.converged || result.distortion.flipped > 0 || result.merged_edges > 0 || result.chart_defects > 0))
       throw NumericalError("relaxation did not reach a bijective parameterization with separate arcs (" +
                            std::to_string(result.distortion.flipped) + " flipped triangles, " +
-                           std::to_string(result.merged_edges) + " merged arc edges" +
+                           std::to_string(result.merged_edges) + " merged arc edges, " +
+                           std::to_string(result.chart_defects) + " chart defects" +
                            (result.converged ? "" : ", iteration limit reached") +
                            "); the result was written; use --best-effort to accept it");
   });

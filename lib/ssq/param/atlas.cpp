@@ -282,18 +282,30 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
     : mesh_(&mesh), complex_(complex) {
   if (!mesh.is_closed()) throw InputError(source + ": the parameterization needs a closed mesh");
   if (complex.patches.empty()) throw InputError(source + ": the complex has no patches");
+  // Arc chains that contradict the patches (e.g. a chain drawn on the wrong
+  // side of a triangle strip near a node) cannot cut the faces; the complex's
+  // vertex ownership still tells which patch each face is in. The charting
+  // with fewer vertices around which the charts do not close is kept.
+  int arc_defects = -1;
   try {
     build_from_arcs(source);
-    build_gauges(source);
+    arc_defects = build_gauges();
   } catch (const InputError& e) {
-    // Arc chains that contradict the patches (e.g. a chain drawn on the wrong
-    // side of a triangle strip near a node) cannot cut the faces; the
-    // complex's vertex ownership still tells which patch each face is in.
     log::warning(std::string(e.what()) + "; charting the patches from the complex's vertex ownership instead");
+  }
+  if (arc_defects != 0) {
     complex_ = complex;
     build_from_ownership(source);
-    build_gauges(source);
+    const int ownership_defects = build_gauges();
+    if (arc_defects >= 0 && arc_defects <= ownership_defects) {
+      complex_ = complex;
+      build_from_arcs(source);
+      build_gauges();
+    }
   }
+  if (defects_ > 0)
+    log::warning(source + ": the charts do not close around " + std::to_string(defects_) +
+                 " regular vertices (arcs and patches disagree there); the parameterization is not bijective near them");
 }
 
 void Atlas::reset_vertex_data() {
@@ -504,9 +516,10 @@ void Atlas::build_from_ownership(const std::string& source) {
   }
 }
 
-void Atlas::build_gauges(const std::string& source) {
+int Atlas::build_gauges() {
   const mesh::TriMesh& mesh = *mesh_;
   const int nv = mesh.num_vertices();
+  defects_ = 0;
   // Regular vertices: own chart = the frame of the face of the patch with the
   // largest angle share (the complex's ownership rule), gauges around the fan.
   uv_.assign(nv, Eigen::Vector2d::Zero());
@@ -531,13 +544,13 @@ void Atlas::build_gauges(const std::string& source) {
       const int h = fan[(start + i) % d], prev_h = fan[(start + i - 1) % d];
       const Transition g = edge_transition_[h] * gauge_[prev_h];
       if (i == d) {
-        if (!same(g, gauge_[h]))
-          throw InputError(source + ": at mesh vertex " + std::to_string(v) + ": the charts do not close around this vertex (an arc ends or crosses here)");
+        if (!same(g, gauge_[h])) ++defects_;
       } else {
         gauge_[h] = g;
       }
     }
   }
+  return defects_;
 }
 
 Transition Atlas::transition(int h) const {

@@ -47,8 +47,9 @@ class Atlas {
  public:
   // \pre mesh closed; complex validated against it (complex::validate_complex).
   // \throw InputError "<source>: ..." when arcs and patches do not fit together
-  //        (an arc used by other than two patch sides, arcs whose lateral order
-  //        contradicts the patches, a vertex around which the charts do not close).
+  //        (an arc used by other than two patch sides, a face in no patch, two
+  //        patches touching without being glued). Vertices around which the
+  //        charts do not close are counted (chart_defects()), not refused.
   Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source = "complex");
 
   const mesh::TriMesh& mesh() const { return *mesh_; }
@@ -57,6 +58,9 @@ class Atlas {
   const complex::Complex& complex() const { return complex_; }
   int num_patches() const { return static_cast<int>(complex_.patches.size()); }
   const PatchSide& side(int patch, int k) const { return sides_[4 * patch + k]; }
+  // Regular vertices around which the charts do not close (the complex's arcs
+  // and patches disagree there); 0 for a consistent complex.
+  int chart_defects() const { return defects_; }
 
   bool is_node_vertex(int v) const { return vertex_patch_[v] < 0; }
   int vertex_patch(int v) const { return vertex_patch_[v]; }
@@ -96,7 +100,7 @@ class Atlas {
   void reset_vertex_data();
   void build_from_arcs(const std::string& source);
   void build_from_ownership(const std::string& source);
-  void build_gauges(const std::string& source);
+  int build_gauges();  // returns the vertices around which the charts do not close
   void change_chart(int v, int patch, const Transition& S);
 
   const mesh::TriMesh* mesh_;
@@ -112,6 +116,7 @@ class Atlas {
   std::vector<int> corner_node_;
   std::vector<int> vertex_patch_;
   std::vector<Eigen::Vector2d> uv_;
+  int defects_ = 0;
 };
 
 }  // namespace ssq::param

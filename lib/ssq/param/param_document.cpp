@@ -69,6 +69,7 @@ io::Json to_json(const mesh::TriMesh& mesh, const RelaxResult& result, const io:
   doc["merged_edges"] = result.merged_edges;
   doc["mean_value_vertices"] = result.mean_value_vertices;
   doc["unknowns"] = result.unknowns;
+  doc["chart_defects"] = result.chart_defects;
   return doc;
 }
 

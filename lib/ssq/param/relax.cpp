@@ -411,6 +411,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   auto atlas = std::make_unique<Atlas>(mesh, complex);
   const EdgeWeights weights = harmonic_weights(mesh);
   result.mean_value_vertices = weights.mean_value_vertices;
+  result.chart_defects = atlas->chart_defects();
   ParamSolver solver;
   std::unique_ptr<Atlas> best;
   Distortion best_distortion;

@@ -92,6 +92,7 @@ struct RelaxResult {
   Distortion distortion;                   // of the returned parameterization
   int merged_edges = 0;                    // of the re-traced arcs
   int mean_value_vertices = 0;
+  int chart_defects = 0;                   // Atlas::chart_defects() of the input complex
   bool converged = false;                  // stopped because nothing improved
   int unknowns = 0;
 };
