@@ -1,0 +1,60 @@
+#include <catch2/catch.hpp>
+#include <map>
+
+#include "param/grid_complex.h"
+#include "ssq/mesh/generate.h"
+#include "ssq/param/relax.h"
+#include "ssq/remesh/remesh.h"
+
+using namespace ssq;
+
+namespace {
+
+remesh::RemeshResult remesh_grid(bool merge, int N) {
+  static const auto mesh = mesh::make_torus(40, 40);
+  const auto complex = test::torus_grid_complex(mesh, 40, 10, merge);
+  const auto relaxed = param::relax(mesh, complex);
+  const auto charts = param::face_charts(*relaxed.atlas);
+  remesh::RemeshInput input;
+  input.complex = &relaxed.relaxed;
+  input.charts = &charts;
+  input.sides = param::side_gluings(*relaxed.atlas);
+  for (int p = 0; p < relaxed.atlas->num_patches(); ++p)
+    for (int k = 0; k < 4; ++k) input.side_forward.push_back(relaxed.atlas->side(p, k).forward);
+  return remesh::remesh(mesh, input, N);
+}
+
+}  // namespace
+
+TEST_CASE("remeshing a torus grid complex gives a closed all-valence-4 quad mesh", "[remesh]") {
+  for (bool merge : {false, true}) {
+    const int N = 8;
+    const auto result = remesh_grid(merge, N);
+    const auto& quads = result.quads;
+    // 16 nodes, 32 arcs, 16 patches.
+    CHECK(quads.V.rows() == 16 + 32 * (N - 1) + 16 * (N - 1) * (N - 1));
+    CHECK(quads.faces.size() == 16u * N * N);
+    std::map<std::pair<int, int>, int> directed;
+    std::map<int, int> valence;
+    for (const auto& f : quads.faces) {
+      REQUIRE(f.size() == 4);
+      for (int k = 0; k < 4; ++k) {
+        const int a = f[k], b = f[(k + 1) % 4];
+        if (++directed[{a, b}] == 1 && !directed.count({b, a})) ++valence[a], ++valence[b];
+      }
+    }
+    for (const auto& [e, count] : directed) {
+      CHECK(count == 1);
+      CHECK(directed.count({e.second, e.first}) == 1);  // watertight and consistently oriented
+    }
+    for (const auto& [v, k] : valence) CHECK(k == 4);
+    CHECK(result.uncovered_samples == 0);  // the relaxed charts cover every square
+    // Euler characteristic of the torus.
+    CHECK(quads.V.rows() - static_cast<long>(directed.size() / 2) + static_cast<long>(quads.faces.size()) == 0);
+  }
+}
+
+TEST_CASE("the density for a target face count", "[remesh]") {
+  CHECK(remesh::density_for_faces(1280, 20) == 8);
+  CHECK(remesh::density_for_faces(1, 20) == 1);
+}
