@@ -8,12 +8,17 @@
 // increasing persistence |f(saddle) − f(extremum)| / (max f − min f), up to the
 // threshold → the chosen cancellations are applied to the gradient by V-path
 // reversal, so the arcs of the simplified complex are again V-paths and hence
-// embedded along mesh edges, merging but never crossing → anti-cancellations
-// for extrema of valence ≤ 2 → geometry, patches and vertex ownership.
+// embedded along mesh edges, merging but never crossing → cancellation of
+// every valence-1 extremum (always possible; such a node would make a patch
+// with a slit) → anti-cancellations for extrema of valence 2 → geometry,
+// patches and vertex ownership.
 //
 // Geometry of the result (complex.h for the format):
-//  * a minimum is its vertex; a saddle (critical edge) is its higher endpoint;
-//    a maximum (critical triangle) is its highest vertex;
+//  * a minimum is its vertex; a saddle (critical edge) is its higher endpoint
+//    (its lower one if the higher is an extremum, or a vertex opposite the
+//    edge if both are, which happens only after heavy cancellation); a
+//    maximum (critical triangle) is its highest vertex; simple saddles split
+//    from one multi-saddle share its vertex;
 //  * descending arcs are the V-paths along mesh edges; ascending arcs are dual
 //    V-paths (triangle strips), written as the chain of strip vertices on the
 //    side of the strip where the saddle vertex lies;
@@ -34,9 +39,11 @@ struct MorseSmaleOptions {
   std::optional<double> persistence;
   double min_threshold = 0.0005;
   double max_threshold = 0.005;
-  // Anti-cancel the highest-valence neighbour of each remaining extremum of
-  // valence ≤ 2 (§4.2, last paragraph). A complex without saddles (e.g. the
-  // height function of a sphere) always gets one saddle, so that it has patches.
+  // Cancel valence-1 extrema and anti-cancel the highest-valence neighbour
+  // (valence ≥ 4) of each remaining extremum of valence 2 (§4.2, last
+  // paragraph), in up to 8 rounds. Independently of this flag, a complex
+  // without saddles (e.g. the height function of a sphere) always gets one
+  // saddle by anti-cancellation, so that it has patches.
   bool fix_low_valence = true;
 };
 

@@ -148,3 +148,23 @@ TEST_CASE("bad scalar fields are refused", "[morse]") {
   f[5] = std::nan("");
   REQUIRE_THROWS_AS(morse::morse_smale_complex(sphere, f), InputError);
 }
+
+TEST_CASE("a monkey saddle is split into two simple saddles on its vertex", "[morse]") {
+  const mesh::TriMesh torus = mesh::make_torus(24, 24);
+  const int centre = 300;
+  const std::vector<int> ring = torus.one_ring(centre);
+  REQUIRE(ring.size() == 6);
+  // Far from the centre a smooth field; around it neighbours alternate above and below: 3 lower chains.
+  std::vector<double> f(torus.num_vertices());
+  for (int v = 0; v < torus.num_vertices(); ++v) f[v] = 10 + torus.V()(v, 0);
+  f[centre] = 0;
+  for (int i = 0; i < 6; ++i) f[ring[i]] = i % 2 ? 1.0 : -1.0;
+  morse::MorseSmaleOptions raw;
+  raw.persistence = 0.0;
+  raw.fix_low_valence = false;
+  const complex::Complex c = morse::morse_smale_complex(torus, f, raw);
+  REQUIRE_NOTHROW(complex::validate_complex(torus, c));
+  int saddles_at_centre = 0;
+  for (const auto& n : c.nodes) saddles_at_centre += n.vertex == centre && n.type == NodeType::Saddle;
+  REQUIRE(saddles_at_centre == 2);
+}
