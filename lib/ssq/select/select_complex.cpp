@@ -102,37 +102,52 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
     }
   });
 
-  std::vector<int> to_relax;
+  // With a target, complexes are relaxed in order of closeness to it, a batch
+  // of max_candidates at a time, until max_candidates have relaxed (a complex
+  // the relaxation cannot chart does not use up a place). Batches do not depend
+  // on the thread count, so neither does the result.
+  std::vector<int> order_to_relax;
   for (int i = 0; i < static_cast<int>(work.size()); ++i)
-    if (work[i].candidate.failure.empty()) to_relax.push_back(i);
+    if (work[i].candidate.failure.empty()) order_to_relax.push_back(i);
   if (options.target_patches) {
     const int target = *options.target_patches;
-    std::stable_sort(to_relax.begin(), to_relax.end(), [&](int a, int b) {
+    std::stable_sort(order_to_relax.begin(), order_to_relax.end(), [&](int a, int b) {
       return std::abs(work[a].candidate.patches - target) < std::abs(work[b].candidate.patches - target);
     });
-    if (static_cast<int>(to_relax.size()) > options.max_candidates) to_relax.resize(options.max_candidates);
   }
-
-  parallel_for(static_cast<int>(to_relax.size()), threads, [&](int j) {
-    Work& w = work[to_relax[j]];
-    try {
-      param::RelaxOptions relax_options;
-      relax_options.max_iterations = 1;
-      const param::RelaxResult result = param::relax(mesh, w.complex, relax_options);
-      w.candidate.relaxed = true;
-      w.candidate.distortion = result.distortion.mean;
-      w.candidate.flipped = result.distortion.flipped;
-    } catch (const std::exception& e) {
-      w.candidate.failure = e.what();
-    }
-  });
+  const int batch = options.target_patches ? options.max_candidates : static_cast<int>(order_to_relax.size());
+  int relaxed = 0;
+  for (std::size_t first = 0; first < order_to_relax.size() && (!options.target_patches || relaxed < options.max_candidates);
+       first += batch) {
+    const int count = std::min<int>(batch, static_cast<int>(order_to_relax.size() - first));
+    parallel_for(count, threads, [&](int j) {
+      Work& w = work[order_to_relax[first + j]];
+      try {
+        param::RelaxOptions relax_options;
+        relax_options.max_iterations = 1;
+        const param::RelaxResult result = param::relax(mesh, w.complex, relax_options);
+        w.candidate.relaxed = true;
+        w.candidate.distortion = result.distortion.mean;
+        w.candidate.flipped = result.distortion.flipped;
+      } catch (const std::exception& e) {
+        w.candidate.failure = e.what();
+      }
+    });
+    for (int j = 0; j < count; ++j) relaxed += work[order_to_relax[first + j]].candidate.relaxed;
+  }
 
   double best_distortion = std::numeric_limits<double>::infinity();
   for (const auto& w : work)
     if (w.candidate.relaxed) best_distortion = std::min(best_distortion, w.candidate.distortion);
-  if (!std::isfinite(best_distortion))
-    throw NumericalError(eigs_source + ": no candidate complex could be relaxed" +
-                         (work.empty() || work[0].candidate.failure.empty() ? "" : " (" + work[0].candidate.failure + ")"));
+  if (!std::isfinite(best_distortion)) {
+    std::string reason;
+    for (const auto& w : work)
+      if (!w.candidate.failure.empty()) {
+        reason = " (first failure: " + w.candidate.failure + ")";
+        break;
+      }
+    throw NumericalError(eigs_source + ": no candidate complex could be relaxed" + reason);
+  }
 
   std::vector<int> order(work.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
