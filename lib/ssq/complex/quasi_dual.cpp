@@ -1,6 +1,8 @@
 #include "ssq/complex/quasi_dual.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <deque>
 #include <limits>
 #include <queue>
@@ -58,6 +60,81 @@ std::vector<int> shortest_path(const mesh::TriMesh& mesh, int from, int to, cons
   while (path.back() != from) path.push_back(previous[path.back()]);
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+
+// The dual patches are the regions of the surface cut along the diagonals.
+// Corners (halfedge h = the corner at tail(h) in face(h)) are joined inside
+// their face and across every edge that is on no diagonal; a region holding
+// all the corners of one saddle's vertex is that saddle's patch, any other
+// region takes the patch most of its vertices got from the flood above. Each
+// vertex then goes to the patch covering most of the angle around it, so two
+// neighbours on no diagonal always share a patch.
+void own_by_regions(const mesh::TriMesh& mesh, const Complex& primal, const std::vector<int>& saddle_patch,
+                    Complex& dual) {
+  const int nh = mesh.num_halfedges(), nv = mesh.num_vertices();
+  std::vector<char> diagonal_edge(mesh.num_edges(), 0);
+  std::vector<char> on_diagonal(nv, 0);
+  for (const Arc& a : dual.arcs)
+    for (std::size_t i = 0; i + 1 < a.path.size(); ++i) {
+      on_diagonal[a.path[i]] = on_diagonal[a.path[i + 1]] = 1;
+      for (int h : mesh.outgoing_halfedges(a.path[i]))
+        if (mesh.head(h) == a.path[i + 1]) diagonal_edge[mesh.edge(h)] = 1;
+    }
+  std::vector<int> parent(nh);
+  for (int h = 0; h < nh; ++h) parent[h] = h;
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto unite = [&](int a, int b) { parent[find(a)] = find(b); };
+  for (int h = 0; h < nh; ++h) {
+    unite(h, mesh::TriMesh::next(h));
+    if (!diagonal_edge[mesh.edge(h)]) unite(h, mesh::TriMesh::next(mesh.twin(h)));
+  }
+  std::vector<int> region_patch(nh, -1);
+  std::vector<char> contested(nh, 0);
+  for (std::size_t n = 0; n < primal.nodes.size(); ++n) {
+    const int v = primal.nodes[n].vertex;
+    if (saddle_patch[n] < 0 || on_diagonal[v]) continue;
+    const int r = find(mesh.outgoing(v));
+    if (region_patch[r] >= 0 && region_patch[r] != saddle_patch[n]) contested[r] = 1;
+    region_patch[r] = saddle_patch[n];
+  }
+  // Regions without exactly one saddle: majority of the flood labels of their vertices.
+  std::map<int, std::map<int, int>> votes;
+  for (int h = 0; h < nh; ++h) {
+    const int r = find(h);
+    if (region_patch[r] >= 0 && !contested[r]) continue;
+    const int p = dual.vertex_patch[mesh.tail(h)];
+    if (p >= 0) ++votes[r][p];
+  }
+  for (const auto& [r, tally] : votes) {
+    int best = -1, count = 0;
+    for (auto [p, c] : tally)
+      if (c > count) best = p, count = c;
+    region_patch[r] = best;
+  }
+  std::vector<std::pair<int, double>> share;
+  for (int v = 0; v < nv; ++v) {
+    if (dual.vertex_patch[v] < 0) continue;  // a node of the dual
+    share.clear();
+    for (int h : mesh.outgoing_halfedges(v)) {
+      const int p = region_patch[find(h)];
+      if (p < 0) continue;
+      const Eigen::Vector3d a = mesh.position(mesh.head(h)) - mesh.position(v);
+      const Eigen::Vector3d b = mesh.position(mesh.opposite(h)) - mesh.position(v);
+      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+      auto it = std::find_if(share.begin(), share.end(), [&](const auto& x) { return x.first == p; });
+      if (it == share.end()) share.push_back({p, angle});
+      else it->second += angle;
+    }
+    if (share.empty()) continue;  // keep the flood label
+    auto best = share.begin();
+    for (auto it = share.begin(); it != share.end(); ++it)
+      if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
+    dual.vertex_patch[v] = best->first;
+  }
 }
 
 }  // namespace
@@ -187,6 +264,7 @@ Complex quasi_dual_complex(const mesh::TriMesh& mesh, const Complex& primal) {
   }
   for (std::size_t n = 0; n < primal.nodes.size(); ++n)
     if (primal.nodes[n].type != NodeType::Saddle) dual.vertex_patch[primal.nodes[n].vertex] = -1;
+  own_by_regions(mesh, primal, saddle_patch, dual);
   try {
     validate_complex(mesh, dual, "quasi-dual complex");
   } catch (const InputError& e) {

@@ -7,12 +7,13 @@
 //
 // Geometry: the diagonal of a primal patch is the shortest mesh-edge path from
 // its min to its max through the vertices the patch owns (falling back to the
-// patch's boundary arcs when a degenerate patch owns too few vertices). A
-// vertex of a primal patch goes to the dual patch of the saddle on its side of
-// the diagonal (flooding from the patch's two saddle sides); vertices on the
-// diagonal go to the dual patch of the saddle at corner 1 of the primal patch
-// (the one after the min, counter-clockwise); a primal saddle's vertex goes to
-// its own dual patch.
+// patch's boundary arcs when a degenerate patch owns too few vertices). The
+// dual patches are the regions of the surface cut along the diagonals: the
+// region around a saddle's vertex is that saddle's patch (a region holding no
+// saddle, in degenerate cases, is named by flooding each primal patch from its
+// two saddle sides), and every vertex goes to the patch covering most of the
+// angle around it, as in the primal complex. A primal saddle's vertex thus
+// belongs to its own dual patch.
 #include "ssq/complex/complex.h"
 #include "ssq/mesh/tri_mesh.h"
 

@@ -113,6 +113,7 @@ TEST_CASE("quasi-dual of the torus eigenfunctions 8 and 16", "[complex]") {
     REQUIRE(dual.arcs.size() == primal.patches.size());
     REQUIRE(dual.counts().saddle == 0);
     for (int valence : dual.node_valences()) REQUIRE(valence == 4);
+    REQUIRE(test::ownership_violations(torus, dual) == 0);
   }
 }
 
@@ -128,6 +129,7 @@ TEST_CASE("quasi-duals are valid for every eigenvector of closed surfaces", "[co
       const complex::Complex primal = morse::morse_smale_complex(m, test::column(vectors, i));
       const complex::Complex dual = complex::quasi_dual_complex(m, primal);
       REQUIRE(dual.counts().min + dual.counts().max - static_cast<int>(dual.patches.size()) == m.euler_characteristic());
+      REQUIRE(test::ownership_violations(m, dual) == 0);
     }
   }
 }

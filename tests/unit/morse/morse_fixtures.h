@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "ssq/complex/complex.h"
 #include "ssq/laplacian/mass.h"
 #include "ssq/laplacian/stiffness.h"
 #include "ssq/mesh/tri_mesh.h"
@@ -20,6 +21,20 @@ inline Eigen::MatrixXd low_eigenvectors(const mesh::TriMesh& mesh, int k) {
 
 inline std::vector<double> column(const Eigen::MatrixXd& vectors, int i) {
   return std::vector<double>(vectors.col(i).data(), vectors.col(i).data() + vectors.rows());
+}
+
+// Mesh edges whose ends lie on no arc yet belong to different patches: 0 when
+// every patch is a region cut out by the arcs.
+inline int ownership_violations(const mesh::TriMesh& mesh, const complex::Complex& c) {
+  std::vector<char> on_arc(mesh.num_vertices(), 0);
+  for (const auto& a : c.arcs)
+    for (int v : a.path) on_arc[v] = 1;
+  int violations = 0;
+  for (int h = 0; h < mesh.num_halfedges(); ++h) {
+    const int u = mesh.tail(h), v = mesh.head(h);
+    if (!on_arc[u] && !on_arc[v] && c.vertex_patch[u] != c.vertex_patch[v]) ++violations;
+  }
+  return violations;
 }
 
 }  // namespace ssq::test

@@ -19,18 +19,9 @@ using complex::NodeType;
 
 namespace {
 
-// Properties beyond validate_complex: every patch is a connected region in the
-// sense that two adjacent vertices lying on no arc belong to the same patch.
+// Beyond validate_complex: every patch is a region cut out by the arcs.
 void require_consistent_ownership(const mesh::TriMesh& mesh, const complex::Complex& c) {
-  std::vector<char> on_arc(mesh.num_vertices(), 0);
-  for (const auto& a : c.arcs)
-    for (int v : a.path) on_arc[v] = 1;
-  int violations = 0;
-  for (int h = 0; h < mesh.num_halfedges(); ++h) {
-    const int u = mesh.tail(h), v = mesh.head(h);
-    if (!on_arc[u] && !on_arc[v] && c.vertex_patch[u] != c.vertex_patch[v]) ++violations;
-  }
-  REQUIRE(violations == 0);
+  REQUIRE(test::ownership_violations(mesh, c) == 0);
 }
 
 void check_all_eigenvectors(const mesh::TriMesh& mesh, int first, int last) {
