@@ -63,9 +63,9 @@ void require_square(const io::SparseMatrix& A, const std::string& name) {
   if (A.rows() < 2) throw InputError(name + ": matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.rows()) + "; a Laplacian needs at least 2 vertices");
 }
 
-io::Json matrix_provenance(const io::MatrixFile& file, const std::string& name) {
-  return {{"file", name}, {"metadata", file.metadata}};
-}
+// The %ssq metadata of an input matrix. Its file name is left out so that the
+// same matrices give the same bytes whatever they are called (and through a pipe).
+io::Json matrix_provenance(const io::MatrixFile& file) { return {{"metadata", file.metadata}}; }
 
 std::string format_eigenvalue_table(const spectral::EigenFile& eigs) {
   std::string out = "# index eigenvalue residual\n";
@@ -286,8 +286,8 @@ int main(int argc, char** argv) {
                    {"eigenvalues_below_sigma", result.eigenvalues_below_shift >= 0
                                                    ? io::Json(result.eigenvalues_below_shift)
                                                    : io::Json(nullptr)}};
-    eigs.laplacian = {{"stiffness", matrix_provenance(stiffness, l_name)},
-                      {"mass", mass ? matrix_provenance(*mass, m_name) : io::Json(nullptr)}};
+    eigs.laplacian = {{"stiffness", matrix_provenance(stiffness)},
+                      {"mass", mass ? matrix_provenance(*mass) : io::Json(nullptr)}};
 
     char summary[400];
     std::snprintf(summary, sizeof summary,
