@@ -133,3 +133,31 @@ TEST_CASE("quasi-duals are valid for every eigenvector of closed surfaces", "[co
     }
   }
 }
+
+TEST_CASE("patches run counter-clockwise seen from outside", "[complex]") {
+  // Walking a patch's boundary in its corner order, the patch is on the left:
+  // the vertex opposite each boundary edge in the triangle on its left belongs
+  // to the patch, and the one in the triangle on its right to the neighbour.
+  const mesh::TriMesh torus = mesh::make_torus(40, 40);
+  const Eigen::MatrixXd vectors = test::low_eigenvectors(torus, 17);
+  const complex::Complex primal = morse::morse_smale_complex(torus, test::column(vectors, 15));
+  const complex::Complex dual = complex::quasi_dual_complex(torus, primal);
+  for (const complex::Complex* c : {&primal, &dual}) {
+    int left = 0, right = 0;
+    for (int p = 0; p < static_cast<int>(c->patches.size()); ++p) {
+      const auto& patch = c->patches[p];
+      for (int k = 0; k < 4; ++k) {
+        std::vector<int> path = c->arcs[patch.arcs[k]].path;
+        if (c->arcs[patch.arcs[k]].nodes[0] != patch.nodes[k]) std::reverse(path.begin(), path.end());
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+          for (int h : torus.outgoing_halfedges(path[i]))
+            if (torus.head(h) == path[i + 1]) {
+              left += c->vertex_patch[torus.opposite(h)] == p;
+              right += c->vertex_patch[torus.opposite(torus.twin(h))] == p;
+            }
+      }
+    }
+    INFO("patch on the left " << left << " times, on the right " << right << " times");
+    REQUIRE(left > 10 * right);
+  }
+}
