@@ -18,16 +18,19 @@ for signal in INT TERM; do
   no_leftovers
 done
 
-# Determinism: byte-identical outputs run after run.
+# Determinism: byte-identical outputs run after run (same file names, since
+# documents record their inputs' names, in two folders).
 ssq-generate genus --genus 2 --resolution 4 -o g2.obj
 for run in 1 2; do
-  ssq-laplace g2.obj -o L$run.mtx --mass M$run.mtx -q
-  ssq-eigs L$run.mtx --mass M$run.mtx -k 30 -o E$run.json -q
-  ssq-msc g2.obj E$run.json --vector 20 -o C$run.json -q
-  ssq-dual g2.obj C$run.json -o D$run.json -q
+  mkdir -p run$run
+  (cd run$run &&
+    ssq-laplace ../g2.obj -o L.mtx --mass M.mtx -q &&
+    ssq-eigs L.mtx --mass M.mtx -k 30 -o E.json -q &&
+    ssq-msc ../g2.obj E.json --vector 20 -o C.json -q &&
+    ssq-dual ../g2.obj C.json -o D.json -q)
 done
-for f in L M; do cmp -s ${f}1.mtx ${f}2.mtx || fail "$f.mtx differs between runs"; done
-for f in E C D; do cmp -s ${f}1.json ${f}2.json || fail "$f.json differs between runs"; done
+for f in L.mtx M.mtx E.json C.json D.json; do cmp -s run1/$f run2/$f || fail "$f differs between runs"; done
+cp run1/E.json E1.json
 # The band table and the selection do not depend on the thread count.
 ssq-select g2.obj E1.json --vectors 10,15,20,25 --threads 1 -o S1.json --winner W1.json -q
 ssq-select g2.obj E1.json --vectors 10,15,20,25 --threads 2 -o S2.json --winner W2.json -q
