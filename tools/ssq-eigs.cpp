@@ -303,13 +303,13 @@ int main(int argc, char** argv) {
     const bool binary_name = output.size() >= 4 && output.compare(output.size() - 4, 4, ".bin") == 0;
     const std::string payload =
         table ? format_eigenvalue_table(eigs) : spectral::format_eigen_file(eigs, binary || binary_name);
-    log::info("formatted the output in " + seconds(format_start) + " s");
+    const std::string format_seconds = seconds(format_start);
     const std::string ply =
         mesh ? format_eigenvector_ply(*mesh, spectral::eigenvector(eigs, export_index, fingerprint, l_name)) : "";
     const auto start = std::chrono::steady_clock::now();
     io::write_file_atomically(output, payload);
-    log::info("wrote " + io::display_name(output, true) + " (" + std::to_string(payload.size()) + " bytes) in " +
-              seconds(start) + " s");
+    log::info("wrote " + io::display_name(output, true) + " (" + std::to_string(payload.size()) + " bytes): formatted in " +
+              format_seconds + " s, written in " + seconds(start) + " s");
     if (mesh) io::write_file_atomically(export_ply[1], ply);
   });
 }
