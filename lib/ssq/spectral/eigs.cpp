@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -412,20 +413,19 @@ int missing_eigenvalues(const SparseMatrix& L, const SparseMatrix* M, const std:
   if (last_start < first_end) return 0;  // one cluster: nothing to count
   const double margin = 1e-6 * scale;
   const double hi = sorted[last_start] - std::min(margin, 0.5 * (sorted[last_start] - sorted[last_start - 1]));
-  int found = last_start;
-  int below_lo = 0;
-  if (sigma) {
-    // The inertia at σ is known when the main factorization was LDLᵀ.
-    const double lo = sorted[first_end - 1] + std::min(margin, 0.5 * (sorted[first_end] - sorted[first_end - 1]));
-    below_lo = eigenvalues_below(L, M, lo, ordering);
-    found = last_start - first_end;
-    if (below_lo < 0) return 0;
-  } else if (below_shift != 0 && !(shift < sorted.front())) {
-    return 0;
+  if (!sigma) {
+    // The smallest: nothing lies below the shift (checked by the main factorization).
+    if (below_shift != 0 && !(shift < sorted.front())) return 0;
+    const int below_hi = eigenvalues_below(L, M, hi, ordering);
+    return below_hi < 0 ? 0 : std::max(0, below_hi - last_start);
   }
-  const int below_hi = eigenvalues_below(L, M, hi, ordering);
-  if (below_hi < 0) return 0;
-  return std::max(0, below_hi - below_lo - found);
+  // Nearest σ: two independent factorizations, one per core.
+  const double lo = sorted[first_end - 1] + std::min(margin, 0.5 * (sorted[first_end] - sorted[first_end - 1]));
+  auto upper = std::async(std::launch::async, [&] { return eigenvalues_below(L, M, hi, ordering); });
+  const int below_lo = eigenvalues_below(L, M, lo, ordering);
+  const int below_hi = upper.get();
+  if (below_lo < 0 || below_hi < 0) return 0;
+  return std::max(0, below_hi - below_lo - (last_start - first_end));
 }
 
 }  // namespace
