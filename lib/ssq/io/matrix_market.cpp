@@ -12,12 +12,6 @@
 namespace ssq::io {
 namespace {
 
-void append_double(std::string& out, double x) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest exact round-trip
-  out.append(buffer, result.ptr);
-}
-
 std::string lowercase(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -42,7 +36,7 @@ std::string format_matrix_market(const SparseMatrix& matrix, const std::map<std:
       out += ' ';
       out += std::to_string(it.col() + 1);
       out += ' ';
-      append_double(out, it.value());
+      append_shortest(out, it.value());
       out += '\n';
     }
   return out;

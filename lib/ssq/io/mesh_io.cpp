@@ -329,12 +329,6 @@ PolygonSoup parse_ply(const std::string& bytes, const std::string& source) {
   return soup;
 }
 
-void append_double(std::string& out, double x) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  out.append(buffer, result.ptr);
-}
-
 template <typename T>
 void append_le(std::string& out, T value) {
   unsigned char b[sizeof(T)];
@@ -396,15 +390,15 @@ std::string format_obj(const PolygonSoup& soup, const MeshAttributes& attributes
   out.reserve(static_cast<std::size_t>(soup.V.rows()) * 60 + soup.faces.size() * 24);
   for (int v = 0; v < soup.V.rows(); ++v) {
     out += "v ";
-    append_double(out, soup.V(v, 0));
+    append_shortest(out, soup.V(v, 0));
     out += ' ';
-    append_double(out, soup.V(v, 1));
+    append_shortest(out, soup.V(v, 1));
     out += ' ';
-    append_double(out, soup.V(v, 2));
+    append_shortest(out, soup.V(v, 2));
     if (!attributes.vertex_color.empty()) {  // the "v x y z r g b" extension MeshLab and Blender read
       for (int c = 0; c < 3; ++c) {
         out += ' ';
-        append_double(out, attributes.vertex_color[v][c] / 255.0);
+        append_shortest(out, attributes.vertex_color[v][c] / 255.0);
       }
     }
     out += '\n';
@@ -441,11 +435,11 @@ std::string format_ply(const PolygonSoup& soup, const MeshAttributes& attributes
     if (ascii) {
       for (int c = 0; c < 3; ++c) {
         if (c) out += ' ';
-        append_double(out, soup.V(v, c));
+        append_shortest(out, soup.V(v, c));
       }
       if (scalar) {
         out += ' ';
-        append_double(out, attributes.vertex_scalar[v]);
+        append_shortest(out, attributes.vertex_scalar[v]);
       }
       if (colour)
         for (int c = 0; c < 3; ++c) out += ' ' + std::to_string(attributes.vertex_color[v][c]);

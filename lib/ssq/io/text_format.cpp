@@ -6,6 +6,12 @@
 
 namespace ssq::io {
 
+void append_shortest(std::string& out, double x) {
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  out.append(buffer, result.ptr);
+}
+
 TextScanner::TextScanner(const std::string& text, std::string source, char comment)
     : text_(text), source_(std::move(source)), comment_(comment) {}
 

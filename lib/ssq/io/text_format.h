@@ -5,6 +5,9 @@
 
 namespace ssq::io {
 
+// Appends the shortest decimal form of x that reads back to the same double.
+void append_shortest(std::string& out, double x);
+
 class TextScanner {
  public:
   // `comment` starts a comment that runs to the end of the line (0 for none).
