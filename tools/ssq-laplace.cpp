@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
               feature_file;
   double feature_angle = -1, feature_shift = 1.0;
   bool allow_boundary = false;
+  long long max_vertices = mesh::PreparePolicy{}.max_vertices;
 
   auto app = cli::make_app("ssq-laplace", "Cotangent Laplacian (stiffness) and lumped mass of a triangle mesh");
   app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY); - for stdin")->capture_default_str();
@@ -37,10 +38,14 @@ int main(int argc, char** argv) {
   app->add_option("--feature-shift", feature_shift, "σ added to the diagonal at feature vertices (§3.2)")
       ->capture_default_str();
   app->add_flag("--allow-boundary", allow_boundary, "Accept meshes with boundary (natural Neumann condition)");
+  app->add_option("--max-vertices", max_vertices, "Refuse meshes with more vertices than this")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
     mesh::PreparePolicy policy;
     policy.allow_boundary = allow_boundary;
+    policy.max_vertices = max_vertices;
     const mesh::TriMesh mesh = io::load_mesh(mesh_path, policy, io::parse_mesh_format(format));
     const bool graph = weights == "graph";
     if (mass_kind.empty()) mass_kind = graph ? "degree" : "voronoi";

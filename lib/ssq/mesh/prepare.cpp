@@ -29,6 +29,9 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   auto fail = [&](const std::string& what) { throw InputError(source + ": " + what); };
   const int nv = static_cast<int>(soup.V.rows());
   if (soup.faces.empty()) fail("no faces");
+  if (nv > policy.max_vertices)
+    fail(std::to_string(nv) + " vertices, more than the limit of " + std::to_string(policy.max_vertices) +
+         " (raise it with --max-vertices)");
   for (int v = 0; v < nv; ++v)
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(soup.V(v, c))) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");

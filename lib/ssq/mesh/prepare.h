@@ -12,9 +12,12 @@ struct PreparePolicy {
   bool allow_boundary = false;    // refuse meshes with boundary edges unless set
   bool allow_components = false;  // refuse several connected components unless set
   bool triangulate_polygons = true;  // fan-triangulate n-gons (with a warning) instead of refusing
+  // Refuse larger meshes up front, before any stage allocates per-vertex
+  // matrices: a batch job fails in a second instead of exhausting memory.
+  long long max_vertices = 20'000'000;
 };
 
-// Checks, in order: non-finite coordinates, out-of-range indices, faces with
+// Checks, in order: the vertex limit, non-finite coordinates, out-of-range indices, faces with
 // fewer than 3 or repeated vertices, zero-area triangles (twice the area below
 // 1e-12 times the squared longest edge), then drops unreferenced vertices with
 // a warning, builds the adjacency (non-manifold edges and vertices,
