@@ -309,6 +309,7 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
 }
 
 void Atlas::reset_vertex_data() {
+  corner_defects_ = 0;
   const int nv = mesh_->num_vertices(), nh = mesh_->num_halfedges();
   vertex_patch_.assign(nv, 0);
   for (const auto& node : complex_.nodes) vertex_patch_[node.vertex] = -1;
@@ -486,40 +487,61 @@ void Atlas::build_from_ownership(const std::string& source) {
         options.push_back(sides_[4 * alpha + k].to_this);
         option_arcs.push_back(complex_.patches[alpha].arcs[k]);
       }
-    if (options.empty())  // across a degenerate patch in between
-      for (int k = 0; k < 4 && options.empty(); ++k) {
-        const PatchSide& first = sides_[4 * alpha + k];
-        for (int k2 = 0; k2 < 4 && options.empty(); ++k2)
-          if (sides_[4 * first.neighbour + k2].neighbour == beta) {
-            options.push_back(first.to_this * sides_[4 * first.neighbour + k2].to_this);
-            option_arcs.push_back(complex_.patches[alpha].arcs[k]);
+    if (options.empty()) {
+      // Not glued directly (degenerate patches in between, or ownership that
+      // strays across a node): the shortest composition along the dual graph.
+      std::vector<int> reached(num_patches, 0);
+      std::vector<std::pair<int, Transition>> queue{{alpha, Transition{}}};
+      reached[alpha] = 1;
+      for (std::size_t qi = 0; qi < queue.size() && options.empty(); ++qi) {
+        const auto [gamma, T] = queue[qi];
+        for (int k = 0; k < 4; ++k) {
+          const PatchSide& side = sides_[4 * gamma + k];
+          if (reached[side.neighbour]) continue;
+          reached[side.neighbour] = 1;
+          const Transition to_alpha = T * side.to_this;
+          if (side.neighbour == beta) {
+            options.push_back(to_alpha);
+            option_arcs.push_back(complex_.patches[gamma].arcs[k]);
+            break;
           }
+          queue.push_back({side.neighbour, to_alpha});
+        }
       }
-    if (options.empty())
-      throw InputError(source + ": at mesh vertex " + std::to_string(mesh.tail(h)) + ": patches " +
-                       std::to_string(alpha) + " and " + std::to_string(beta) + " touch but are not glued");
+    }
+    if (options.empty()) options.push_back(Transition{}), option_arcs.push_back(-1);  // another component
     edge_transition_[h] = options[options.size() == 1 ? 0 : nearest_arc(h, option_arcs)];
     edge_transition_[t] = edge_transition_[h].inverse();
   }
   for (int c = 0; c < nh; ++c) {
     const int n = mesh.tail(c);
     if (vertex_patch_[n] >= 0) continue;
-    const int p = face_patch_[TriMesh::face(c)];
-    int corner = -1;
-    for (int k = 0; k < 4 && corner < 0; ++k)
-      if (complex_.nodes[complex_.patches[p].nodes[k]].vertex == n) corner = k;
-    if (corner < 0)
-      throw InputError(source + ": at mesh vertex " + std::to_string(n) + ": patch " + std::to_string(p) +
-                       " reaches this node but has no corner there");
-    corner_point_[c] = square_corner(corner);
-    corner_node_[c] = complex_.patches[p].nodes[corner];
+    // The corner of this face's patch at n; if the ownership strays so that
+    // this patch has no corner here, the nearest face clockwise whose patch has.
+    Transition to_face;
+    int x = c, corner = -1;
+    for (int guard = 0; guard < mesh.valence(n) && corner < 0; ++guard) {
+      const int p = face_patch_[TriMesh::face(x)];
+      for (int k = 0; k < 4 && corner < 0; ++k)
+        if (complex_.nodes[complex_.patches[p].nodes[k]].vertex == n) {
+          corner = k;
+          corner_point_[c] = to_face.apply(square_corner(k));
+          corner_node_[c] = complex_.patches[p].nodes[k];
+        }
+      to_face = to_face * edge_transition_[x];
+      x = TriMesh::next(mesh.twin(x));
+    }
+    if (corner < 0) {
+      ++corner_defects_;
+      corner_node_[c] = complex_.patches[face_patch_[TriMesh::face(c)]].nodes[0];
+    }
   }
 }
 
 int Atlas::build_gauges() {
   const mesh::TriMesh& mesh = *mesh_;
   const int nv = mesh.num_vertices();
-  defects_ = 0;
+  defects_ = corner_defects_;
   // Regular vertices: own chart = the frame of the face of the patch with the
   // largest angle share (the complex's ownership rule), gauges around the fan.
   uv_.assign(nv, Eigen::Vector2d::Zero());

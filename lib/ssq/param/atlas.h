@@ -117,6 +117,7 @@ class Atlas {
   std::vector<int> vertex_patch_;
   std::vector<Eigen::Vector2d> uv_;
   int defects_ = 0;
+  int corner_defects_ = 0;  // node corners whose patch has no corner at that node
 };
 
 }  // namespace ssq::param

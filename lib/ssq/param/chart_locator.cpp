@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <tuple>
+#include <unordered_map>
 
 namespace ssq::param {
 namespace {
@@ -50,8 +50,13 @@ ChartLocator::ChartLocator(const mesh::TriMesh& mesh, const FaceCharts& charts, 
   const int num_patches = static_cast<int>(sides.size() / 4);
   entries_.assign(num_patches, {});
   buckets_.assign(num_patches, {});
+  large_.assign(num_patches, {});
+  faces_of_patch_.assign(num_patches, {});
+  tried_.assign(mesh.num_faces(), {});
+  for (int f = 0; f < mesh.num_faces(); ++f) faces_of_patch_[charts.face_patch[f]].push_back(f);
   resolution_.assign(num_patches, 1);
   for (int p = 0; p < num_patches; ++p) build(p, sides);
+  tried_ = {};
 }
 
 void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
@@ -65,14 +70,22 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     }
     return max_s >= lo && min_s <= hi && max_t >= lo && min_t <= hi;
   };
-  auto key = [](int f, const Transition& X) {
-    return std::make_tuple(f, X.rotation, static_cast<long>(std::lround(X.translation.x())),
-                           static_cast<long>(std::lround(X.translation.y())));
-  };
-  std::set<std::tuple<int, int, long, long>> seen;
+  // Around a node of valence k ≠ 4 a face can come back with another
+  // transition; a few copies cover the square, and where the charts do not
+  // close (a defective complex) the copies would multiply without bound.
+  constexpr std::size_t kMaxCopies = 4;
+  std::vector<int> touched;
   std::vector<std::pair<int, Transition>> queue;
+  auto same = [](const Transition& a, const Transition& b) {
+    return a.rotation == b.rotation && (a.translation - b.translation).squaredNorm() < 1e-6;
+  };
   auto offer = [&](int f, const Transition& X) {
-    if (!seen.insert(key(f, X)).second) return;
+    auto& tried = tried_[f];
+    if (tried.size() >= kMaxCopies) return;
+    for (const Transition& Y : tried)
+      if (same(X, Y)) return;
+    if (tried.empty()) touched.push_back(f);
+    tried.push_back(X);
     std::array<Eigen::Vector2d, 3> q;
     for (int k = 0; k < 3; ++k) q[k] = X.apply(charts_->face_uv[f][k]);
     if (!overlaps(q)) return;
@@ -80,12 +93,9 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     queue.push_back({f, X});
   };
   // Seeds: the patch's own triangles, and its neighbours' brought in across each side.
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    const int p = charts_->face_patch[f];
-    if (p == patch) offer(f, Transition{});
-    for (int k = 0; k < 4; ++k)
-      if (sides[4 * patch + k].neighbour == p) offer(f, sides[4 * patch + k].to_this);
-  }
+  for (int f : faces_of_patch_[patch]) offer(f, Transition{});
+  for (int k = 0; k < 4; ++k)
+    for (int f : faces_of_patch_[sides[4 * patch + k].neighbour]) offer(f, sides[4 * patch + k].to_this);
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const auto [f, X] = queue[qi];
     for (int k = 0; k < 3; ++k) {
@@ -93,6 +103,7 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
       offer(mesh::TriMesh::face(mesh.twin(h)), X * face_transition(mesh, *charts_, h));
     }
   }
+  for (int f : touched) tried_[f].clear();
   // Bucket grid over the chart region.
   const int n = std::clamp(static_cast<int>(std::sqrt(entries_[patch].size() / 2.0)), 1, 512);
   resolution_[patch] = n;
@@ -104,6 +115,11 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     const auto& q = entries_[patch][i].uv;
     const int s0 = cell(std::min({q[0].x(), q[1].x(), q[2].x()})), s1 = cell(std::max({q[0].x(), q[1].x(), q[2].x()}));
     const int t0 = cell(std::min({q[0].y(), q[1].y(), q[2].y()})), t1 = cell(std::max({q[0].y(), q[1].y(), q[2].y()}));
+    // A triangle stretched over much of the chart (a fold) is checked for every query instead.
+    if ((s1 - s0 + 1) * (t1 - t0 + 1) > 64) {
+      large_[patch].push_back(i);
+      continue;
+    }
     for (int a = s0; a <= s1; ++a)
       for (int b = t0; b <= t1; ++b) grid[static_cast<std::size_t>(b) * n + a].push_back(i);
   }
@@ -118,20 +134,33 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
   const int a = std::clamp(static_cast<int>((st.x() - lo) / span * n), 0, n - 1);
   const int b = std::clamp(static_cast<int>((st.y() - lo) / span * n), 0, n - 1);
   double best = -std::numeric_limits<double>::infinity();
-  for (int i : buckets_[patch][static_cast<std::size_t>(b) * n + a]) {
-    const Eigen::Vector3d l = barycentric(entries[i].uv, st);
-    const double m = l.minCoeff();
-    if (m > best) best = m, hit.face = entries[i].face, hit.barycentric = l;
-  }
+  for (const auto* list : {&buckets_[patch][static_cast<std::size_t>(b) * n + a], &large_[patch]})
+    for (int i : *list) {
+      const Eigen::Vector3d l = barycentric(entries[i].uv, st);
+      const double m = l.minCoeff();
+      if (m > best) best = m, hit.face = entries[i].face, hit.barycentric = l;
+    }
   if (best >= -1e-9) {
     hit.inside = true;
     hit.barycentric = hit.barycentric.cwiseMax(0.0);
     hit.barycentric /= hit.barycentric.sum();
     return hit;
   }
-  // Not covered (a fold or a hole in the chart): the nearest triangle.
+  // Not covered (a fold or a hole in the chart): the nearest triangle among
+  // those bucketed in the first ring of cells around the point that has any.
+  std::vector<int> candidates(large_[patch]);
+  for (int r = 0; r < n && candidates.size() == large_[patch].size(); ++r)
+    for (int j = std::max(0, b - r); j <= std::min(n - 1, b + r); ++j)
+      for (int i = std::max(0, a - r); i <= std::min(n - 1, a + r); ++i)
+        if (std::max(std::abs(i - a), std::abs(j - b)) == r) {
+          const auto& cell = buckets_[patch][static_cast<std::size_t>(j) * n + i];
+          candidates.insert(candidates.end(), cell.begin(), cell.end());
+        }
+  if (candidates.empty())
+    for (int i = 0; i < static_cast<int>(entries.size()); ++i) candidates.push_back(i);
   double best_distance = std::numeric_limits<double>::infinity();
-  for (const Entry& e : entries) {
+  for (int index : candidates) {
+    const Entry& e = entries[index];
     Eigen::Vector2d nearest = e.uv[0];
     const Eigen::Vector3d l = barycentric(e.uv, st);
     if (l.minCoeff() >= 0) nearest = st;

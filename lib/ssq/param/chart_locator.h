@@ -60,6 +60,9 @@ class ChartLocator {
   std::vector<std::vector<Entry>> entries_;
   std::vector<std::vector<std::vector<int>>> buckets_;  // per patch, per grid cell: entry indices
   std::vector<int> resolution_;
+  std::vector<std::vector<int>> large_;           // per patch: entries too large to bucket
+  std::vector<std::vector<int>> faces_of_patch_;
+  std::vector<std::vector<Transition>> tried_;  // per face, while building one patch
 };
 
 }  // namespace ssq::param

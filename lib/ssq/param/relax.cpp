@@ -9,6 +9,7 @@
 #include <complex>
 #include <map>
 #include <queue>
+#include <unordered_map>
 #include <string>
 #include <tuple>
 
@@ -231,19 +232,21 @@ std::vector<SideGluing> side_gluings(const Atlas& atlas) {
 
 namespace {
 
-// Shortest chain of mesh edges from a to b (breadth first).
-std::vector<int> shortest_path(const TriMesh& mesh, int a, int b) {
-  std::map<int, int> parent;
-  std::queue<int> q;
-  q.push(a);
-  parent[a] = a;
-  while (!q.empty()) {
-    const int v = q.front();
-    q.pop();
-    if (v == b) break;
-    for (int w : mesh.one_ring(v))
-      if (!parent.count(w)) parent[w] = v, q.push(w);
+// Shortest chain of mesh edges from a to b (breadth first), at most
+// max_hops edges long; empty when b is further.
+std::vector<int> shortest_path(const TriMesh& mesh, int a, int b, int max_hops) {
+  std::unordered_map<int, int> parent{{a, a}};
+  std::vector<int> frontier{a};
+  for (int hop = 0; hop < max_hops && !parent.count(b) && !frontier.empty(); ++hop) {
+    std::vector<int> next;
+    for (int v : frontier)
+      for (int h : mesh.outgoing_halfedges(v)) {
+        const int w = mesh.head(h);
+        if (parent.emplace(w, v).second) next.push_back(w);
+      }
+    frontier.swap(next);
   }
+  if (!parent.count(b)) return {};
   std::vector<int> path;
   for (int v = b; v != a; v = parent.at(v)) path.push_back(v);
   path.push_back(a);
@@ -279,11 +282,13 @@ std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator&
     }
     chain.push_back(to);
     // Connect consecutive vertices by edges, then cut loops.
+    // Samples that jump far (a fold) are skipped; the last step always connects.
     std::vector<int> path{chain.front()};
     for (std::size_t i = 1; i < chain.size(); ++i) {
       if (chain[i] == path.back()) continue;
-      const auto piece = shortest_path(mesh, path.back(), chain[i]);
-      path.insert(path.end(), piece.begin() + 1, piece.end());
+      const bool last = i + 1 == chain.size();
+      const auto piece = shortest_path(mesh, path.back(), chain[i], last ? mesh.num_vertices() : 8);
+      if (!piece.empty()) path.insert(path.end(), piece.begin() + 1, piece.end());
     }
     std::vector<int> simple;
     std::map<int, std::size_t> position;
@@ -416,7 +421,6 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   std::unique_ptr<Atlas> best;
   Distortion best_distortion;
   int best_merged = 0;
-  log::Progress progress("relaxing");
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     IterationRecord record;
     record.iteration = iteration;
@@ -449,7 +453,6 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
                                " node moves, " + std::to_string(record.merged_edges) + " merged edges, solve " +
                                std::to_string(record.solve_seconds) + " s";
     log::info(status);
-    progress.update(status);
     if (!improved || record.relocations == 0) {
       result.converged = true;
       break;
@@ -465,7 +468,6 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   result.relaxed.vertex_patch = result.atlas->vertex_patches();
   result.merged_edges = count_merged_edges(mesh, traced);
   for (int v = 0; v < mesh.num_vertices(); ++v) result.unknowns += !result.atlas->is_node_vertex(v);
-  progress.done();
   return result;
 }
 
