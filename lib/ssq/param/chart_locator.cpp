@@ -70,18 +70,20 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     }
     return max_s >= lo && min_s <= hi && max_t >= lo && min_t <= hi;
   };
-  // Around a node of valence k ≠ 4 a face can come back with another
-  // transition; a few copies cover the square, and where the charts do not
-  // close (a defective complex) the copies would multiply without bound.
-  constexpr std::size_t kMaxCopies = 4;
+  // Seeds (own faces, and every neighbour's across each of the sides it is
+  // glued along) may repeat a face under different transitions; the breadth
+  // first growth then adds only faces not reached yet, so every face comes in
+  // along the shortest way through the dual graph ("the shorter way round" a
+  // node of valence k ≠ 4) and never wraps around a node back onto the square.
   std::vector<int> touched;
   std::vector<std::pair<int, Transition>> queue;
+  bool seeding = true;
   auto same = [](const Transition& a, const Transition& b) {
     return a.rotation == b.rotation && (a.translation - b.translation).squaredNorm() < 1e-6;
   };
   auto offer = [&](int f, const Transition& X) {
     auto& tried = tried_[f];
-    if (tried.size() >= kMaxCopies) return;
+    if (!seeding && !tried.empty()) return;
     for (const Transition& Y : tried)
       if (same(X, Y)) return;
     if (tried.empty()) touched.push_back(f);
@@ -96,6 +98,7 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
   for (int f : faces_of_patch_[patch]) offer(f, Transition{});
   for (int k = 0; k < 4; ++k)
     for (int f : faces_of_patch_[sides[4 * patch + k].neighbour]) offer(f, sides[4 * patch + k].to_this);
+  seeding = false;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const auto [f, X] = queue[qi];
     for (int k = 0; k < 3; ++k) {
