@@ -34,21 +34,22 @@ int main(int argc, char** argv) {
     log::info(std::to_string(complex.nodes.size()) + " nodes, " + std::to_string(complex.arcs.size()) + " arcs, " +
               std::to_string(complex.patches.size()) + " patches (" + complex::to_string(complex.kind) + ")");
     const param::RelaxResult result = param::relax(mesh, complex, options);
-    const io::Json header = io::document_header(
-        "param", 1, "ssq-relax", {{"max_iterations", options.max_iterations}, {"relocation", options.relocate}});
-    const io::Json source = {{"mesh", io::display_name(mesh_path)}, {"complex", io::display_name(complex_path)}};
-    io::write_document(output, param::to_json(mesh, result, header, source));
     log::info("distortion " + std::to_string(result.distortion.mean) + ", " +
               std::to_string(result.distortion.flipped) + " flipped triangles, " +
               std::to_string(result.merged_edges) + " merged arc edges after " +
               std::to_string(result.iterations.size()) + " iterations" +
               (result.converged ? "" : " (iteration limit reached)"));
+    // Refuse before writing: a Makefile must not find a parameterization next to a failed status.
     if (!best_effort && (!result.converged || result.distortion.flipped > 0 || result.merged_edges > 0 || result.chart_defects > 0))
       throw NumericalError("relaxation did not reach a bijective parameterization with separate arcs (" +
                            std::to_string(result.distortion.flipped) + " flipped triangles, " +
                            std::to_string(result.merged_edges) + " merged arc edges, " +
                            std::to_string(result.chart_defects) + " chart defects" +
                            (result.converged ? "" : ", iteration limit reached") +
-                           "); the result was written; use --best-effort to accept it");
+                           "); nothing written; --best-effort writes it anyway");
+    const io::Json header = io::document_header(
+        "param", 1, "ssq-relax", {{"max_iterations", options.max_iterations}, {"relocation", options.relocate}});
+    const io::Json source = {{"mesh", io::display_name(mesh_path)}, {"complex", io::display_name(complex_path)}};
+    io::write_document(output, param::to_json(mesh, result, header, source));
   });
 }
