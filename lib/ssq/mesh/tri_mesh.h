@@ -53,10 +53,7 @@ class TriMesh {
   // so that rotating counter-clockwise visits the whole fan.
   int outgoing(int v) const { return outgoing_[v]; }
   // Next outgoing half-edge around tail(h) counter-clockwise; -1 past the boundary.
-  int rotate_ccw(int h) const {
-    int t = twin_[prev(h)];
-    return t;
-  }
+  int rotate_ccw(int h) const { return twin_[prev(h)]; }
   bool is_boundary_vertex(int v) const { return is_boundary_vertex_[v]; }
   // Outgoing half-edges of v in counter-clockwise order.
   std::vector<int> outgoing_halfedges(int v) const;

@@ -77,9 +77,6 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
                         : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
                                                   : std::max(64, static_cast<int>(std::lround(0.6 * n)));
   if (report.target_faces < 1) throw UsageError("the target size must be positive");
-  report.target_patches =
-      std::max(4, static_cast<int>(std::lround(double(report.target_faces) /
-                                               (options.preferred_density * options.preferred_density))));
 
   std::string folder = options.keep_folder;
   if (folder.empty()) {
@@ -124,9 +121,11 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
             {run.file("coarse.L.mtx"), "--mass", band_mass, "-k", std::to_string(band_pairs), "-o",
              run.file("coarse.eigs.json")});
   run.stage("band table (Fig. 4)", "ssq-band",
-            {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-patches",
-             std::to_string(report.target_patches), "--csv", run.file("band.csv"), "-o", run.file("band.json")});
+            {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-faces",
+             std::to_string(report.target_faces), "--density", std::to_string(options.preferred_density), "--csv",
+             run.file("band.csv"), "-o", run.file("band.json")});
   const io::Json band = io::read_document(run.file("band.json"), "band");
+  report.target_patches = band["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
 
   // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
   std::string eigs = run.file("coarse.eigs.json");
