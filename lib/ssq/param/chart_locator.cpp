@@ -76,12 +76,17 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
   // along the shortest way through the dual graph ("the shorter way round" a
   // node of valence k ≠ 4) and never wraps around a node back onto the square.
   std::vector<int> touched;
-  std::vector<std::pair<int, Transition>> queue;
+  struct Queued {
+    int face;
+    Transition to_chart;
+    int depth;
+  };
+  std::vector<Queued> queue;
   bool seeding = true;
   auto same = [](const Transition& a, const Transition& b) {
     return a.rotation == b.rotation && (a.translation - b.translation).squaredNorm() < 1e-6;
   };
-  auto offer = [&](int f, const Transition& X) {
+  auto offer = [&](int f, const Transition& X, int depth) {
     auto& tried = tried_[f];
     if (!seeding && !tried.empty()) return;
     for (const Transition& Y : tried)
@@ -91,19 +96,19 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     std::array<Eigen::Vector2d, 3> q;
     for (int k = 0; k < 3; ++k) q[k] = X.apply(charts_->face_uv[f][k]);
     if (!overlaps(q)) return;
-    entries_[patch].push_back({f, q});
-    queue.push_back({f, X});
+    entries_[patch].push_back({f, q, depth});
+    queue.push_back({f, X, depth});
   };
   // Seeds: the patch's own triangles, and its neighbours' brought in across each side.
-  for (int f : faces_of_patch_[patch]) offer(f, Transition{});
+  for (int f : faces_of_patch_[patch]) offer(f, Transition{}, 0);
   for (int k = 0; k < 4; ++k)
-    for (int f : faces_of_patch_[sides[4 * patch + k].neighbour]) offer(f, sides[4 * patch + k].to_this);
+    for (int f : faces_of_patch_[sides[4 * patch + k].neighbour]) offer(f, sides[4 * patch + k].to_this, 1);
   seeding = false;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
-    const auto [f, X] = queue[qi];
+    const auto [f, X, depth] = queue[qi];
     for (int k = 0; k < 3; ++k) {
       const int h = 3 * f + k;
-      offer(mesh::TriMesh::face(mesh.twin(h)), X * face_transition(mesh, *charts_, h));
+      offer(mesh::TriMesh::face(mesh.twin(h)), X * face_transition(mesh, *charts_, h), depth + 1);
     }
   }
   for (int f : touched) tried_[f].clear();
@@ -136,12 +141,18 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
   const double lo = -kMargin, span = 1 + 2 * kMargin;
   const int a = std::clamp(static_cast<int>((st.x() - lo) / span * n), 0, n - 1);
   const int b = std::clamp(static_cast<int>((st.y() - lo) / span * n), 0, n - 1);
+  // Several triangles can cover the point where the map folds or where
+  // faces brought in from far round the dual graph overlap the square: the
+  // one nearest the patch in the dual graph wins, then the most interior.
   double best = -std::numeric_limits<double>::infinity();
+  int best_depth = std::numeric_limits<int>::max();
   for (const auto* list : {&buckets_[patch][static_cast<std::size_t>(b) * n + a], &large_[patch]})
     for (int i : *list) {
       const Eigen::Vector3d l = barycentric(entries[i].uv, st);
       const double m = l.minCoeff();
-      if (m > best) best = m, hit.face = entries[i].face, hit.barycentric = l;
+      const int depth = m >= -1e-9 ? entries[i].depth : std::numeric_limits<int>::max();
+      if (depth < best_depth || (depth == best_depth && m > best))
+        best = m, best_depth = depth, hit.face = entries[i].face, hit.barycentric = l;
     }
   if (best >= -1e-9) {
     hit.inside = true;

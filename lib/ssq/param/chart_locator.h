@@ -52,6 +52,7 @@ class ChartLocator {
   struct Entry {
     int face;
     std::array<Eigen::Vector2d, 3> uv;  // in the patch's chart
+    int depth;  // dual-graph steps from the patch's own faces (0: its own)
   };
   void build(int patch, const std::vector<SideGluing>& sides);
 
