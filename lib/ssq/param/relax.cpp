@@ -325,6 +325,8 @@ int count_merged_edges(const mesh::TriMesh& mesh, const std::vector<std::vector<
 
 namespace {
 
+constexpr int kPatience = 3;
+
 // How far the node at vertex n is from where the parameterization wants it:
 // the incident sectors are unfolded around the node, mapped by z^(4/k) so
 // that the k right-angled corners fill the plane, and the node's harmonic
@@ -421,6 +423,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   std::unique_ptr<Atlas> best;
   Distortion best_distortion;
   int best_merged = 0;
+  int stale = 0;  // iterations since the last improvement
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     IterationRecord record;
     record.iteration = iteration;
@@ -444,7 +447,8 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
       best_distortion = record.distortion;
       best_merged = record.merged_edges;
     }
-    if (improved && options.relocate) record.relocations = relocate_nodes(*atlas, weights, traced);
+    stale = improved ? 0 : stale + 1;
+    if (options.relocate) record.relocations = relocate_nodes(*atlas, weights, traced);
     result.iterations.push_back(record);
     const std::string status = "iteration " + std::to_string(iteration) + ": distortion " +
                                std::to_string(record.distortion.mean) + ", " +
@@ -453,7 +457,10 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
                                " node moves, " + std::to_string(record.merged_edges) + " merged edges, solve " +
                                std::to_string(record.solve_seconds) + " s";
     log::info(status);
-    if (!improved || record.relocations == 0) {
+    // A node move can make things worse before a later one makes them better
+    // (a node sliding along merged paths): stop after a few iterations
+    // without improvement, keeping the best parameterization seen.
+    if (stale >= kPatience || record.relocations == 0) {
       result.converged = true;
       break;
     }
