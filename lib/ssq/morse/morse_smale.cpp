@@ -372,28 +372,20 @@ struct Tracer {
   }
 
   // The strip of triangles from face(h0) to a maximum, written as the chain of
-  // its vertices on the side of w (the strip's left if w = tail(h0)).
+  // its vertices on its left (seen going up), after a step from the saddle
+  // vertex w onto that side if w is not on it. One side for every strip
+  // makes ascending arcs that share triangles share edges, in the order of
+  // their strips, instead of running on opposite sides and crossing.
   complex::Arc ascending_arc(int saddle, int w, int h0, std::vector<int>& faces) {
     complex::Arc arc;
     arc.path.push_back(w);
     int t = mesh::TriMesh::face(h0);
-    // Follow the side of the strip where the saddle vertex is; a saddle placed
-    // off its edge steps onto the edge first unless it is a vertex of the strip.
-    bool left = w == mesh.tail(h0);
-    if (w != mesh.tail(h0) && w != mesh.head(h0)) {
-      if (w == mesh.opposite(h0) && g.face_edge(t) >= 0) {
-        left = w == mesh.head(g.halfedge_in_face(g.face_edge(t), t));
-      } else if (w != mesh.opposite(h0)) {
-        arc.path.push_back(mesh.tail(h0));
-        left = true;
-      }
-    }
+    if (w != mesh.tail(h0)) arc.path.push_back(mesh.tail(h0));
     faces.push_back(t);
     for (int e; (e = g.face_edge(t)) >= 0;) {
       ascending_edge[e] = 1;
       const int out = g.halfedge_in_face(e, t);
-      const int side = left ? mesh.head(out) : mesh.tail(out);
-      if (side != arc.path.back()) arc.path.push_back(side);
+      if (mesh.head(out) != arc.path.back()) arc.path.push_back(mesh.head(out));
       t = mesh::TriMesh::face(mesh.twin(out));
       faces.push_back(t);
     }

@@ -256,6 +256,104 @@ std::vector<int> shortest_path(const TriMesh& mesh, int a, int b, int max_hops) 
 
 }  // namespace
 
+namespace {
+
+// Arcs that leave a node at angles closer than one triangle of the mesh snap
+// to the same first edge although the parameterization separates them. The
+// arcs leaving each node are given distinct first neighbours in their
+// cyclic order (arcs that share a first vertex u ordered by how they leave
+// u: counter-clockwise around u from the node), moving each as little as
+// possible round the ring, and rerouted through their new neighbour.
+void separate_at_nodes(const Atlas& atlas, std::vector<std::vector<int>>& paths) {
+  const TriMesh& mesh = atlas.mesh();
+  for (const auto& node : atlas.complex().nodes) {
+    const int n = node.vertex;
+    const std::vector<int> ring = mesh.one_ring(n);
+    const int m = static_cast<int>(ring.size());
+    struct Leaving {
+      int arc;
+      bool reversed;
+      int slot;     // ring index of the first step
+      int lateral;  // order among arcs with the same first step
+      std::vector<int> path;  // oriented away from n
+    };
+    std::vector<Leaving> leaving;
+    for (int a = 0; a < static_cast<int>(paths.size()); ++a)
+      for (bool reversed : {false, true}) {
+        std::vector<int> path = paths[a];
+        if (reversed) std::reverse(path.begin(), path.end());
+        if (path.size() < 3 || path.front() != n || path.back() == n) continue;  // loops keep their ends
+        const int slot = static_cast<int>(std::find(ring.begin(), ring.end(), path[1]) - ring.begin());
+        const std::vector<int> around = mesh.one_ring(path[1]);
+        const int k = static_cast<int>(around.size());
+        const int from = static_cast<int>(std::find(around.begin(), around.end(), n) - around.begin());
+        const int to = static_cast<int>(std::find(around.begin(), around.end(), path[2]) - around.begin());
+        leaving.push_back({a, reversed, slot, (to - from + k) % k, path});
+      }
+    const int k = static_cast<int>(leaving.size());
+    std::vector<int> uses(m, 0);
+    for (const auto& e : leaving) ++uses[e.slot];
+    if (k > m || std::all_of(uses.begin(), uses.end(), [](int u) { return u <= 1; })) continue;
+    std::sort(leaving.begin(), leaving.end(),
+              [](const Leaving& x, const Leaving& y) { return std::tie(x.slot, x.lateral) < std::tie(y.slot, y.lateral); });
+    // Order-preserving assignment of distinct slots, least total ring distance
+    // moved, over every slot for the first arc (dynamic programming).
+    constexpr int kInfinity = 1 << 28;
+    auto cost = [&](int r, int j) {
+      if (j == leaving[r].slot) return 0;
+      if (atlas.is_node_vertex(ring[j])) return kInfinity;
+      const int d = std::abs(j - leaving[r].slot);
+      return std::min(d, m - d);
+    };
+    int best_total = kInfinity;
+    std::vector<int> best_slots;
+    for (int s0 = 0; s0 < m; ++s0) {
+      // total[r][d]: best cost of arcs 0..r with arc r at offset d from s0.
+      std::vector<std::vector<int>> total(k, std::vector<int>(m, kInfinity)), from(k, std::vector<int>(m, -1));
+      total[0][0] = cost(0, s0);
+      for (int r = 1; r < k; ++r)
+        for (int d = r; d < m; ++d) {
+          const int here = cost(r, (s0 + d) % m);
+          if (here >= kInfinity) continue;
+          for (int q = r - 1; q < d; ++q)
+            if (total[r - 1][q] < kInfinity && total[r - 1][q] + here < total[r][d])
+              total[r][d] = total[r - 1][q] + here, from[r][d] = q;
+        }
+      int end = -1;
+      for (int d = k - 1; d < m; ++d)
+        if (total[k - 1][d] < kInfinity && (end < 0 || total[k - 1][d] < total[k - 1][end])) end = d;
+      if (end < 0 || total[k - 1][end] >= best_total) continue;
+      best_total = total[k - 1][end];
+      best_slots.assign(k, 0);
+      for (int r = k - 1, d = end; r >= 0; d = from[r][d], --r) best_slots[r] = (s0 + d) % m;
+    }
+    if (best_slots.empty()) continue;
+    for (int r = 0; r < k; ++r) {
+      const Leaving& e = leaving[r];
+      const int j = best_slots[r];
+      if (j == e.slot) continue;
+      // n → ring[j], then round the ring towards the old first vertex until a
+      // vertex of the old path is adjacent, and on along the old path.
+      const int step = ((e.slot - j + m) % m) <= m / 2 ? 1 : m - 1;
+      std::vector<int> rerouted{n};
+      for (int x = j;; x = (x + step) % m) {
+        rerouted.push_back(ring[x]);
+        int join = -1;
+        for (int q = std::min<int>(static_cast<int>(e.path.size()) - 1, 6); q >= 1 && join < 0; --q)
+          if (e.path[q] == ring[x] || find_halfedge(mesh, ring[x], e.path[q]) >= 0) join = q;
+        if (join >= 0) {
+          rerouted.insert(rerouted.end(), e.path.begin() + join + (e.path[join] == ring[x] ? 1 : 0), e.path.end());
+          break;
+        }
+      }
+      if (e.reversed) std::reverse(rerouted.begin(), rerouted.end());
+      paths[e.arc] = rerouted;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator& locator) {
   const TriMesh& mesh = atlas.mesh();
   const auto& c = atlas.complex();
@@ -305,6 +403,7 @@ std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator&
     if (from == to && simple.size() == 1) simple = path;  // a loop arc keeps its cycle
     out[a] = simple;
   }
+  separate_at_nodes(atlas, out);
   return out;
 }
 
