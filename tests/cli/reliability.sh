@@ -29,11 +29,32 @@ for run in 1 2; do
     ssq-msc ../g2.obj E.json --vector 20 -o C.json -q &&
     ssq-dual ../g2.obj C.json -o D.json -q)
 done
-for f in L.mtx M.mtx E.json C.json D.json; do cmp -s run1/$f run2/$f || fail "$f differs between runs"; done
+for run in 1 2; do
+  (cd run$run &&
+    ssq-relax ../g2.obj D.json --best-effort -o P.json -q 2>/dev/null &&
+    ssq-remesh ../g2.obj P.json -d 6 -o Q.obj -q &&
+    ssq-quality ../g2.obj Q.obj --json --threads "$run" -o R.json -q)
+done
+for f in L.mtx M.mtx E.json C.json D.json P.json Q.obj R.json; do cmp -s run1/$f run2/$f || fail "$f differs between runs"; done
 cp run1/E.json E1.json
 # The band table and the selection do not depend on the thread count.
 ssq-select g2.obj E1.json --vectors 10,15,20,25 --threads 1 -o S1.json --winner W1.json -q
 ssq-select g2.obj E1.json --vectors 10,15,20,25 --threads 2 -o S2.json --winner W2.json -q
 cmp -s S1.json S2.json || fail "ssq-select ranking depends on the thread count"
 cmp -s W1.json W2.json || fail "ssq-select winner depends on the thread count"
+# The whole pipeline through the driver, with 1 and 2 threads: the same quad
+# mesh, parameterization, ranking and quality report (the documents differ
+# only in the names of the work folders and outputs they record).
+ssq-generate sphere --subdivisions 4 -o sphere.obj
+for threads in 1 2; do
+  ssq-quadrangulate sphere.obj -o "quads$threads.obj" --keep "work$threads" --threads "$threads" -q ||
+    fail "ssq-quadrangulate on the sphere with $threads threads failed"
+done
+cmp -s quads1.obj quads2.obj || fail "ssq-quadrangulate output depends on the thread count"
+for doc in param select quality; do
+  for threads in 1 2; do sed "s#/work$threads/#/work/#g; s#quads$threads.obj#quads.obj#g" "work$threads/$doc.json" >"$doc$threads.json"; done
+  cmp -s "${doc}1.json" "${doc}2.json" || fail "work/$doc.json depends on the thread count"
+done
+jq -e '.valid' work1/quality.json >/dev/null || fail "the driver's sphere remesh is not valid"
+[ -x work1/commands.sh ] || fail "no commands.sh in the kept work folder"
 echo "reliability: ok"

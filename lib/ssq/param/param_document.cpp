@@ -60,7 +60,6 @@ io::Json to_json(const mesh::TriMesh& mesh, const RelaxResult& result, const io:
                           {"relocations", r.relocations},
                           {"refinements", r.refinements},
                           {"merged_edges", r.merged_edges},
-                          {"solve_seconds", r.solve_seconds},
                           {"reused_symbolic", r.reused_symbolic}});
   doc["iterations"] = std::move(iterations);
   doc["distortion"] = distortion_json(result.distortion);

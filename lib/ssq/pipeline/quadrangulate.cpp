@@ -19,6 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Candidates of the ranking whose full relaxation is tried before giving up.
+constexpr std::size_t kRelaxationAttempts = 5;
+
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
   std::string out = "'";
@@ -40,6 +43,28 @@ class Runner {
 
   // Runs tool `name` with `args` in the work folder; a failure stops the pipeline.
   void stage(const std::string& label, const std::string& tool, std::vector<std::string> args) {
+    const ProcessResult result = launch(label, tool, args);
+    if (result.exit_status != 0)
+      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " +
+                            std::to_string(result.exit_status) + "); work files in " + folder_,
+                        result.exit_status);
+  }
+
+  // The same, but a failure is returned (and commented out in the script) for the caller to recover from.
+  int attempt(const std::string& label, const std::string& tool, std::vector<std::string> args) {
+    const ProcessResult result = launch(label, tool, args);
+    if (result.exit_status != 0) {
+      script_.insert(script_.rfind('\n', script_.size() - 2) + 1, "# failed (status " + std::to_string(result.exit_status) + "): ");
+      log::info("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(result.exit_status) + ")");
+    }
+    return result.exit_status;
+  }
+
+  std::string file(const std::string& name) const { return folder_ + "/" + name; }
+  const std::string& script() const { return script_; }
+
+ private:
+  ProcessResult launch(const std::string& label, const std::string& tool, std::vector<std::string> args) {
     std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
     argv.insert(argv.end(), args.begin(), args.end());
     if (options_.quiet) argv.push_back("--quiet");
@@ -49,16 +74,9 @@ class Runner {
     script_ += line + "\n";
     const ProcessResult result = run_process(argv);
     report_.stages.push_back({label, argv, result.wall_seconds, result.peak_memory_kb});
-    if (result.exit_status != 0)
-      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " +
-                            std::to_string(result.exit_status) + "); work files in " + folder_,
-                        result.exit_status);
+    return result;
   }
 
-  std::string file(const std::string& name) const { return folder_ + "/" + name; }
-  const std::string& script() const { return script_; }
-
- private:
   const QuadrangulateOptions& options_;
   QuadrangulateReport& report_;
   std::string folder_;
@@ -148,15 +166,43 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
 
   // §5.4: rank primal and quasi-dual complexes by distortion after one relaxation step.
   std::vector<std::string> select_args = {input, eigs, "--target-patches", std::to_string(report.target_patches),
-                                          "--winner", run.file("complex.json"), "-o", run.file("select.json")};
+                                          "--winner", run.file("complex.json"), "-o", run.file("select.json"),
+                                          "--threads", std::to_string(options.threads)};
   select_args.insert(select_args.end(), candidates.begin(), candidates.end());
   run.stage("select the base complex", "ssq-select", select_args);
   report.choice = io::read_document(run.file("select.json"), "select")["winner"];
 
-  run.stage("relax and parameterize", "ssq-relax", {input, run.file("complex.json"), "-o", run.file("param.json")});
+  // The winner's relaxation may still fail (merged paths left, a fold): then
+  // the next candidates of the ranking, rebuilt as ssq-select built them.
+  const io::Json ranking = io::read_document(run.file("select.json"), "select")["ranking"];
+  std::string complex_file = run.file("complex.json");
+  int status = 0;
+  for (std::size_t i = 0;; ++i) {
+    status = run.attempt("relax and parameterize", "ssq-relax", {input, complex_file, "-o", run.file("param.json")});
+    if (status == 0) break;
+    std::size_t next = i + 1;
+    while (next < ranking.size() && !ranking[next]["relaxed"].get<bool>()) ++next;
+    if (status != 1 || next >= ranking.size() || next > kRelaxationAttempts)
+      throw StageFailed("stage 'relax and parameterize' failed (ssq-relax exited with status " + std::to_string(status) +
+                            ") for " + std::to_string(i + 1) + " candidates; work files in " + folder,
+                        status);
+    i = next - 1;
+    const io::Json& candidate = ranking[next];
+    const std::string vector = std::to_string(candidate["vector"].get<int>());
+    const std::string primal = run.file("complex." + vector + ".json");
+    run.stage("complex of candidate " + std::to_string(next + 1) + " (vector " + vector + ")", "ssq-msc",
+              {input, eigs, "--vector", vector, "-o", primal});
+    complex_file = primal;
+    if (candidate["kind"].get<std::string>() == "dual") {
+      complex_file = run.file("dual." + vector + ".json");
+      run.stage("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file});
+    }
+    report.choice = candidate;
+  }
   run.stage("remesh", "ssq-remesh",
             {input, run.file("param.json"), "--target-faces", std::to_string(report.target_faces), "-o", options.output});
-  run.stage("quality", "ssq-quality", {input, options.output, "--json", "-o", run.file("quality.json")});
+  run.stage("quality", "ssq-quality",
+            {input, options.output, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
 
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);

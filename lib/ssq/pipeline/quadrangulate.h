@@ -25,6 +25,7 @@ struct QuadrangulateOptions {
   int coarse_vertices = 1000;          // band search mesh size (skipped for smaller inputs)
   int band_pairs = 81;                 // eigenpairs on the coarse mesh (constant + 80)
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
+  int threads = 0;                     // for ssq-select and ssq-quality; 0: all cores
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
   bool quiet = false;
 };
