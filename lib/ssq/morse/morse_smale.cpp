@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -229,6 +230,8 @@ struct Tracer {
   std::vector<int> saddle_halfedge;
   std::vector<char> descending_edge, ascending_edge;  // edges covered by separatrices
   std::vector<std::vector<int>> arc_faces;           // the triangle strip of each ascending arc
+  std::vector<char> node_vertex;                     // vertices hosting a node
+  std::vector<int> max_vertex_of_face;               // vertex of the maximum at a max triangle
 
   explicit Tracer(const DiscreteGradient& gradient) : g(gradient), mesh(gradient.mesh()), f(gradient.values()) {}
 
@@ -252,11 +255,35 @@ struct Tracer {
         extremum_at_vertex[v] = node_of_vertex[v];
         c.nodes.push_back({v, NodeType::Min, 1});
       }
+    // A maximum sits at the highest vertex of its triangle that no descending
+    // separatrix passes through (an arc touches nodes only at its ends), else
+    // at its highest vertex free of other extrema.
+    // passed_through[v]: saddles whose descending paths pass through v after their start.
+    std::vector<char> on_descending(nv, 0);
+    std::vector<int> passed_through(nv, 0), stamp(nv, -1);
+    for (int e = 0; e < mesh.num_edges(); ++e) {
+      if (!g.is_critical_edge(e)) continue;
+      const int h = mesh.edge_halfedge(e);
+      for (int x : {mesh.tail(h), mesh.head(h)}) {
+        on_descending[x] = 1;
+        while (g.vertex_edge(x) >= 0) {
+          x = g.descend(x);
+          on_descending[x] = 1;
+          if (stamp[x] != e) stamp[x] = e, ++passed_through[x];
+        }
+      }
+    }
+    max_vertex_of_face.assign(mesh.num_faces(), -1);
     for (int t = 0; t < mesh.num_faces(); ++t)
       if (g.is_critical_face(t)) {
-        const int v = highest_vertex(t);
-        if (extremum_at_vertex[v] >= 0)
-          throw std::logic_error("two extrema at vertex " + std::to_string(v));
+        std::array<int, 3> corners = {mesh.F()(t, 0), mesh.F()(t, 1), mesh.F()(t, 2)};
+        std::sort(corners.begin(), corners.end(), [&](int a, int b) { return lower(f, b, a); });
+        int v = -1;
+        for (int pass = 0; pass < 2 && v < 0; ++pass)
+          for (int x : corners)
+            if (v < 0 && extremum_at_vertex[x] < 0 && (pass == 1 || !on_descending[x])) v = x;
+        if (v < 0) throw std::logic_error("two extrema at vertex " + std::to_string(corners[0]));
+        max_vertex_of_face[t] = v;
         node_of_face[t] = static_cast<int>(c.nodes.size());
         extremum_at_vertex[v] = node_of_face[t];
         c.nodes.push_back({v, NodeType::Max, 1});
@@ -266,12 +293,16 @@ struct Tracer {
       const int h = mesh.edge_halfedge(e);
       // The saddle sits at the higher end of its edge, else at the lower end,
       // else (both ends are extrema, after heavy cancellation) at a vertex
-      // opposite the edge, from which its arcs step onto the edge.
+      // opposite the edge, from which its arcs step onto the edge; first
+      // choice among them: one that no other saddle's descending path passes
+      // through (an arc touches nodes only at its ends).
       int a = mesh.tail(h), b = mesh.head(h);
       if (lower(f, a, b)) std::swap(a, b);
       int place = -1;
-      for (int candidate : {a, b, mesh.opposite(h), mesh.opposite(mesh.twin(h))})
-        if (place < 0 && extremum_at_vertex[candidate] < 0) place = candidate;
+      for (int pass = 0; pass < 2 && place < 0; ++pass)
+        for (int candidate : {a, b, mesh.opposite(h), mesh.opposite(mesh.twin(h))})
+          if (place < 0 && extremum_at_vertex[candidate] < 0 && (pass == 1 || passed_through[candidate] == 0))
+            place = candidate;
       if (place < 0)
         throw std::logic_error("saddle edge " + std::to_string(a) + "-" + std::to_string(b) + " surrounded by extrema");
       a = place;
@@ -281,6 +312,8 @@ struct Tracer {
       c.nodes.push_back({a, NodeType::Saddle, 1});
     }
     const int ns = static_cast<int>(saddle_node.size());
+    node_vertex.assign(nv, 0);
+    for (const auto& node : c.nodes) node_vertex[node.vertex] = 1;
 
     // Arcs 4i+k around saddle i, counter-clockwise: 0 descends through head(h),
     // 1 ascends into face(h), 2 descends through tail(h), 3 ascends into face(twin h).
@@ -375,22 +408,43 @@ struct Tracer {
   // its vertices on its left (seen going up), after a step from the saddle
   // vertex w onto that side if w is not on it. One side for every strip
   // makes ascending arcs that share triangles share edges, in the order of
-  // their strips, instead of running on opposite sides and crossing.
+  // their strips, instead of running on opposite sides and crossing. Where
+  // the left vertex hosts another node the chain takes the right one: an arc
+  // touches nodes only at its ends.
   complex::Arc ascending_arc(int saddle, int w, int h0, std::vector<int>& faces) {
-    complex::Arc arc;
-    arc.path.push_back(w);
+    // The strip first, to know its end.
+    std::vector<int> exits;
     int t = mesh::TriMesh::face(h0);
-    if (w != mesh.tail(h0)) arc.path.push_back(mesh.tail(h0));
     faces.push_back(t);
     for (int e; (e = g.face_edge(t)) >= 0;) {
       ascending_edge[e] = 1;
-      const int out = g.halfedge_in_face(e, t);
-      if (mesh.head(out) != arc.path.back()) arc.path.push_back(mesh.head(out));
-      t = mesh::TriMesh::face(mesh.twin(out));
+      exits.push_back(g.halfedge_in_face(e, t));
+      t = mesh::TriMesh::face(mesh.twin(exits.back()));
       faces.push_back(t);
     }
-    const int top = highest_vertex(t);
+    const int top = max_vertex_of_face[t];
+    auto other_node = [&](int v) { return node_vertex[v] && v != w && v != top; };
+    complex::Arc arc;
+    arc.path.push_back(w);
+    if (w != mesh.tail(h0)) {
+      const bool in_first_face = w == mesh.head(h0) || w == mesh.opposite(h0);
+      if (!other_node(mesh.tail(h0))) arc.path.push_back(mesh.tail(h0));
+      else if (!in_first_face) arc.path.push_back(mesh.head(h0));  // a saddle off its edge must step onto it
+    }
+    for (int out : exits) {
+      const int side = other_node(mesh.head(out)) && !other_node(mesh.tail(out)) ? mesh.tail(out) : mesh.head(out);
+      if (side != arc.path.back()) arc.path.push_back(side);
+    }
     if (top != arc.path.back()) arc.path.push_back(top);
+    // A strip winding round a vertex can bring its side back to where it was:
+    // cut such loops so that the path is simple.
+    std::vector<int> simple;
+    for (int v : arc.path) {
+      const auto seen = std::find(simple.begin(), simple.end(), v);
+      if (seen != simple.end()) simple.erase(seen + 1, simple.end());
+      else simple.push_back(v);
+    }
+    arc.path = std::move(simple);
     arc.nodes = {saddle_node[saddle], node_of_face[t]};
     return arc;
   }
@@ -506,6 +560,27 @@ struct Tracer {
         if (it->second > best->second || (it->second == best->second && it->first < best->first)) best = it;
       c.vertex_patch[v] = best->first;
     }
+    // Where a written arc leaves its strip (round a node, or a cut loop), the
+    // regions and the arcs can disagree about a few vertices: each set of
+    // vertices connected without crossing an arc takes its majority patch.
+    std::vector<char> on_arc(mesh.num_vertices(), 0);
+    for (const auto& arc : c.arcs)
+      for (int v : arc.path) on_arc[v] = 1;
+    std::vector<int> component(mesh.num_vertices());
+    std::iota(component.begin(), component.end(), 0);
+    for (int h = 0; h < nh; ++h)
+      if (!on_arc[mesh.tail(h)] && !on_arc[mesh.head(h)] && !is_node[mesh.tail(h)] && !is_node[mesh.head(h)])
+        component[find_root(component, mesh.tail(h))] = find_root(component, mesh.head(h));
+    std::map<std::pair<int, int>, int> votes;  // (component, patch) → vertices
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (!on_arc[v] && !is_node[v]) ++votes[{find_root(component, v), c.vertex_patch[v]}];
+    std::map<int, std::pair<int, int>> winner;  // component → (vertices, patch)
+    for (const auto& [key, count] : votes) {
+      auto& w = winner[key.first];
+      if (count > w.first) w = {count, key.second};
+    }
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (!on_arc[v] && !is_node[v]) c.vertex_patch[v] = winner[find_root(component, v)].second;
   }
 };
 

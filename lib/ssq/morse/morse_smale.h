@@ -13,17 +13,22 @@
 // with a slit) → anti-cancellations for extrema of valence 2 → geometry,
 // patches and vertex ownership.
 //
-// Geometry of the result (complex.h for the format):
-//  * a minimum is its vertex; a saddle (critical edge) is its higher endpoint
-//    (its lower one if the higher is an extremum, or a vertex opposite the
-//    edge if both are, which happens only after heavy cancellation); a
-//    maximum (critical triangle) is its highest vertex; simple saddles split
+// Geometry of the result (complex.h for the format). An arc touches nodes
+// only at its ends, so nodes avoid the vertices other arcs pass through:
+//  * a minimum is its vertex; a maximum (critical triangle) is the highest of
+//    its vertices that no descending path crosses (else its highest vertex
+//    free of other extrema); a saddle (critical edge) is its higher endpoint,
+//    else its lower one, else a vertex opposite the edge, preferring one that
+//    no other saddle's descending path passes through; simple saddles split
 //    from one multi-saddle share its vertex;
 //  * descending arcs are the V-paths along mesh edges; ascending arcs are dual
 //    V-paths (triangle strips), written as the chain of strip vertices on the
-//    side of the strip where the saddle vertex lies;
+//    strip's left seen going up (so arcs sharing triangles share edges in the
+//    order of their strips), stepping to the right side past another node's
+//    vertex, loops cut;
 //  * patches are the faces of the arc graph, with merged arcs ordered as the
-//    V-paths they are; vertex ownership follows complex.h.
+//    V-paths they are; vertex ownership follows complex.h (by corner regions,
+//    then made constant on every set of vertices joined without crossing an arc).
 #include <optional>
 #include <vector>
 
