@@ -256,8 +256,6 @@ std::vector<int> shortest_path(const TriMesh& mesh, int a, int b, int max_hops) 
 
 }  // namespace
 
-namespace {
-
 // Arcs that leave a node at angles closer than one triangle of the mesh snap
 // to the same first edge although the parameterization separates them. The
 // arcs leaving each node are given distinct first neighbours in their
@@ -352,8 +350,6 @@ void separate_at_nodes(const Atlas& atlas, std::vector<std::vector<int>>& paths)
   }
 }
 
-}  // namespace
-
 std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator& locator) {
   const TriMesh& mesh = atlas.mesh();
   const auto& c = atlas.complex();
@@ -403,7 +399,6 @@ std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator&
     if (from == to && simple.size() == 1) simple = path;  // a loop arc keeps its cycle
     out[a] = simple;
   }
-  separate_at_nodes(atlas, out);
   return out;
 }
 
@@ -534,7 +529,9 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     const FaceCharts charts = face_charts(*atlas);
     const ChartLocator locator(mesh, charts, side_gluings(*atlas));
     const auto traced = trace_arcs(*atlas, locator);
-    record.merged_edges = count_merged_edges(mesh, traced);
+    auto separated = traced;
+    separate_at_nodes(*atlas, separated);
+    record.merged_edges = count_merged_edges(mesh, separated);
     // Better = fewer flipped triangles, then fewer merged arc edges, then lower distortion.
     const auto rank = [](const Distortion& d, int merged) { return std::make_tuple(d.flipped, merged); };
     const bool improved =
@@ -569,7 +566,8 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   result.relaxed = result.atlas->complex();
   const FaceCharts charts = face_charts(*result.atlas);
   const ChartLocator locator(mesh, charts, side_gluings(*result.atlas));
-  const auto traced = trace_arcs(*result.atlas, locator);
+  auto traced = trace_arcs(*result.atlas, locator);
+  separate_at_nodes(*result.atlas, traced);
   for (std::size_t a = 0; a < traced.size(); ++a) result.relaxed.arcs[a].path = traced[a];
   result.relaxed.vertex_patch = result.atlas->vertex_patches();
   result.merged_edges = count_merged_edges(mesh, traced);

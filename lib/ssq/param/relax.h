@@ -66,6 +66,10 @@ std::vector<SideGluing> side_gluings(const Atlas& atlas);
 // over the mesh and snaps it to a chain of mesh edges between its nodes'
 // vertices. Returns one path per arc.
 std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator& locator);
+// Arcs that snap onto one first edge at a node although the parameterization
+// separates them (they leave it within one triangle's angle) get distinct
+// first neighbours in their cyclic order, moving each as little as possible.
+void separate_at_nodes(const Atlas& atlas, std::vector<std::vector<int>>& paths);
 // Mesh edges used by more than one of the paths (merged paths).
 int count_merged_edges(const mesh::TriMesh& mesh, const std::vector<std::vector<int>>& paths);
 
