@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <tuple>
 #include <unordered_map>
@@ -11,6 +12,10 @@ namespace {
 
 // The chart region kept around each unit square: triangles overlapping it.
 constexpr double kMargin = 0.25;
+// A point of the square lies in the patch or just across its sides: a triangle
+// brought in from further round the dual graph that covers it is an overlap
+// of the map (a fold far away), not the place the point belongs to.
+constexpr int kMaxDepth = 3;
 
 Eigen::Vector3d barycentric(const std::array<Eigen::Vector2d, 3>& q, const Eigen::Vector2d& x) {
   const Eigen::Vector2d a = q[1] - q[0], b = q[2] - q[0], p = x - q[0];
@@ -150,6 +155,7 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
     for (int i : *list) {
       const Eigen::Vector3d l = barycentric(entries[i].uv, st);
       const double m = l.minCoeff();
+      if (entries[i].depth > kMaxDepth) continue;
       const int depth = m >= -1e-9 ? entries[i].depth : std::numeric_limits<int>::max();
       if (depth < best_depth || (depth == best_depth && m > best))
         best = m, best_depth = depth, hit.face = entries[i].face, hit.barycentric = l;
@@ -160,15 +166,18 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
     hit.barycentric /= hit.barycentric.sum();
     return hit;
   }
-  // Not covered (a fold or a hole in the chart): the nearest triangle among
-  // those bucketed in the first ring of cells around the point that has any.
-  std::vector<int> candidates(large_[patch]);
-  for (int r = 0; r < n && candidates.size() == large_[patch].size(); ++r)
+  // Not covered (a fold or a hole in the chart): the nearest near triangle
+  // among those bucketed in the first ring of cells around the point that has any.
+  auto near = [&](int i) { return entries[i].depth <= kMaxDepth; };
+  std::vector<int> candidates;
+  std::copy_if(large_[patch].begin(), large_[patch].end(), std::back_inserter(candidates), near);
+  const std::size_t large_near = candidates.size();
+  for (int r = 0; r < n && candidates.size() == large_near; ++r)
     for (int j = std::max(0, b - r); j <= std::min(n - 1, b + r); ++j)
       for (int i = std::max(0, a - r); i <= std::min(n - 1, a + r); ++i)
         if (std::max(std::abs(i - a), std::abs(j - b)) == r) {
           const auto& cell = buckets_[patch][static_cast<std::size_t>(j) * n + i];
-          candidates.insert(candidates.end(), cell.begin(), cell.end());
+          std::copy_if(cell.begin(), cell.end(), std::back_inserter(candidates), near);
         }
   if (candidates.empty())
     for (int i = 0; i < static_cast<int>(entries.size()); ++i) candidates.push_back(i);
