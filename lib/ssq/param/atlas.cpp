@@ -648,6 +648,43 @@ int Atlas::swap_out_of_range() {
   return swaps;
 }
 
+int Atlas::regrow_patches() {
+  // Sources: at least this far inside their own square, where no other chart reaches.
+  constexpr double kInterior = 0.1;
+  const int nv = mesh_->num_vertices();
+  std::vector<int> claim(nv, -1);
+  std::vector<Transition> to_claim(nv);  // the vertex's chart → the claiming patch's chart
+  std::vector<int> frontier;
+  for (int v = 0; v < nv; ++v) {
+    if (vertex_patch_[v] < 0) continue;
+    const Eigen::Vector2d& x = uv_[v];
+    if (std::min({x.x(), x.y(), 1 - x.x(), 1 - x.y()}) < kInterior) continue;
+    claim[v] = vertex_patch_[v];
+    frontier.push_back(v);
+  }
+  while (!frontier.empty()) {
+    std::vector<int> next;
+    for (int v : frontier)
+      for (int h : mesh_->outgoing_halfedges(v)) {
+        const int w = mesh_->head(h);
+        if (vertex_patch_[w] < 0 || claim[w] >= 0) continue;
+        const Transition T = to_claim[v] * transition(h);
+        if (!in_unit_square(T.apply(uv_[w]), 1e-9)) continue;
+        claim[w] = claim[v];
+        to_claim[w] = T;
+        next.push_back(w);
+      }
+    frontier.swap(next);
+  }
+  int changes = 0;
+  for (int v = 0; v < nv; ++v)
+    if (claim[v] >= 0 && claim[v] != vertex_patch_[v]) {
+      change_chart(v, claim[v], to_claim[v]);
+      ++changes;
+    }
+  return changes;
+}
+
 Eigen::Vector2d Atlas::node_point_from(int v, int n) const {
   const int h = find_halfedge(*mesh_, v, n);
   return node_point(h);

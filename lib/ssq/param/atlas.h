@@ -86,6 +86,13 @@ class Atlas {
   // incident face, or of a degenerate patch between merged arcs on an incident
   // edge), until none is left. Returns the number of swaps.
   int swap_out_of_range();
+  // Around a node of valence k ≠ 4 the charts overlap (going round it adds
+  // (k − 4)·π/2), so a vertex near the node can be in range in two charts of
+  // which only one is its sector. Re-grows every patch breadth first from
+  // its vertices deep inside the square, through vertices in range in it; a
+  // vertex goes to the first patch that reaches it. Returns the number of
+  // vertices that changed chart.
+  int regrow_patches();
   // Candidate charts of regular vertex v: (patch, change of chart from v's chart).
   std::vector<std::pair<int, Transition>> candidate_charts(int v) const;
 

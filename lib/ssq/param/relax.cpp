@@ -526,6 +526,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     record.reused_symbolic = solver.last_reused_pattern();
     record.distortion = measure_distortion(*atlas);
     record.swaps = atlas->swap_out_of_range();
+    record.swaps += atlas->regrow_patches();
     const FaceCharts charts = face_charts(*atlas);
     const ChartLocator locator(mesh, charts, side_gluings(*atlas));
     const auto traced = trace_arcs(*atlas, locator);
