@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The pipeline on real meshes of ../shared/meshes (skipped without them):
+# eigenvector 32 (column 31), primal and quasi-dual. The complexes must chart
+# from their arcs (no "charting from ownership" fallback, no chart defect),
+# and the remesh must be a valid quad mesh of the input's topology (all quads,
+# watertight, manifold, oriented, genus and components kept) whose
+# extraordinary vertices are exactly the complex's irregular nodes, with a
+# mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on these
+# meshes yet; see bench/results/relax.md.)
+source "$(dirname "$0")/lib.sh"
+need_shared
+
+for name in spot bob fandisk; do
+  mesh=$SSQ_SHARED/meshes/$name.obj
+  ssq-laplace -q "$mesh" --mass M.mtx -o L.mtx
+  ssq-eigs -q L.mtx --mass M.mtx -k 34 -o E.json
+  ssq-msc -q "$mesh" E.json --vector 31 -o p.json
+  ssq-dual -q "$mesh" p.json -o d.json
+  for kind in p d; do
+    ssq-relax "$mesh" "$kind.json" --best-effort -o "$name.$kind.param.json" 2>relax.err ||
+      fail "$name $kind: ssq-relax failed: $(tail -1 relax.err)"
+    ! grep -q "instead" relax.err || fail "$name $kind: $(grep -m1 instead relax.err)"
+    ssq-remesh -q "$mesh" "$name.$kind.param.json" -d 8 -o quad.obj
+    ssq-quality "$mesh" quad.obj --json >quality.json
+    python3 - "$name" "$kind" <<'PY' || fail "$name $kind: quad mesh checks failed"
+import json, sys
+name, kind = sys.argv[1:]
+q = json.load(open("quality.json"))
+p = json.load(open(name + "." + kind + ".param.json"))
+corners = {}
+for patch in p["complex"]["patches"]:
+    for n in patch["nodes"]:
+        corners[n] = corners.get(n, 0) + 1
+irregular = sum(1 for k in corners.values() if k != 4)
+c = q["checks"]
+problems = [k for k in ("all_quads", "watertight", "manifold", "oriented", "topology_preserved") if not c[k]]
+if p["chart_defects"]:
+    problems.append("%d chart defects" % p["chart_defects"])
+if q["valence"]["extraordinary"] != irregular:
+    problems.append("%d extraordinary vertices, %d irregular nodes" % (q["valence"]["extraordinary"], irregular))
+if abs(q["angles"]["mean"] - 90) > 1.5:
+    problems.append("angle mean %.2f" % q["angles"]["mean"])
+print("%s %s: %d patches, angle %.2f +- %.2f, %d flipped triangles in the charts, Hausdorff %.4f" % (
+    name, kind, len(p["complex"]["patches"]), q["angles"]["mean"], q["angles"]["sigma"],
+    p["distortion"]["flipped_triangles"], q["distance"]["hausdorff_relative"]))
+for x in problems:
+    print("%s %s: %s" % (name, kind, x))
+sys.exit(1 if problems else 0)
+PY
+  done
+done
+no_leftovers
+echo "quads_shared: ok"
