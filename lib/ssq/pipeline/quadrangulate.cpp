@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Candidates of the ranking whose full relaxation is tried before giving up.
-constexpr std::size_t kRelaxationAttempts = 5;
+constexpr std::size_t kRelaxationAttempts = 8;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
