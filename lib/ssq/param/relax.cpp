@@ -256,12 +256,9 @@ std::vector<int> shortest_path(const TriMesh& mesh, int a, int b, int max_hops) 
 
 }  // namespace
 
-// Arcs that leave a node at angles closer than one triangle of the mesh snap
-// to the same first edge although the parameterization separates them. The
-// arcs leaving each node are given distinct first neighbours in their
-// cyclic order (arcs that share a first vertex u ordered by how they leave
-// u: counter-clockwise around u from the node), moving each as little as
-// possible round the ring, and rerouted through their new neighbour.
+// Arcs sharing a first vertex u are ordered by how they leave u
+// (counter-clockwise around u from the node); the assignment of distinct
+// neighbours is order-preserving and moves arcs the least total ring distance.
 void separate_at_nodes(const Atlas& atlas, std::vector<std::vector<int>>& paths) {
   const TriMesh& mesh = atlas.mesh();
   for (const auto& node : atlas.complex().nodes) {
