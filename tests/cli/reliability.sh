@@ -18,6 +18,20 @@ for signal in INT TERM; do
   no_leftovers
 done
 
+# The driver killed in the middle of a stage takes that stage with it and
+# leaves no output.
+ssq-quadrangulate big.obj -o big.quads.obj --keep "$WORK/killed" -q 2>/dev/null &
+pid=$!
+sleep 2
+kill -s TERM "$pid"
+status=0
+wait "$pid" || status=$?
+[ "$status" -gt 128 ] || fail "ssq-quadrangulate killed by SIGTERM exited $status"
+sleep 0.5
+! pgrep -f "$WORK/killed" >/dev/null || fail "a stage of the killed driver is still running: $(pgrep -af "$WORK/killed")"
+[ ! -e big.quads.obj ] || fail "output left by the killed driver"
+no_leftovers
+
 # Determinism: byte-identical outputs run after run (same file names, since
 # documents record their inputs' names, in two folders).
 ssq-generate genus --genus 2 --resolution 4 -o g2.obj

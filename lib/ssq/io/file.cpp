@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <signal.h>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -38,7 +39,10 @@ void unregister_pending(int slot) {
   if (slot >= 0) g_pending_used[slot] = 0;
 }
 
+volatile std::sig_atomic_t g_child = 0;  // a running child process to pass the signal on to
+
 extern "C" void remove_pending_and_reraise(int sig) {
+  if (g_child > 0) kill(static_cast<pid_t>(g_child), sig);
   for (int i = 0; i < kMaxPending; ++i)
     if (g_pending_used[i]) unlink(g_pending[i]);
   std::signal(sig, SIG_DFL);
@@ -142,6 +146,8 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   out.stream() << bytes;
   out.commit();
 }
+
+void forward_signals_to(int pid) { g_child = pid; }
 
 void install_cleanup_signal_handlers() {
   std::signal(SIGINT, remove_pending_and_reraise);

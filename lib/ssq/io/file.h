@@ -39,5 +39,8 @@ void write_file_atomically(const std::string& path, const std::string& bytes);
 
 // Installs SIGINT/SIGTERM handlers that remove temporary files being written.
 void install_cleanup_signal_handlers();
+// While pid > 0, SIGINT and SIGTERM are passed on to that child process (a
+// driver's stage) before the cleanup; 0 stops it.
+void forward_signals_to(int pid);
 
 }  // namespace ssq::io
