@@ -26,7 +26,7 @@ make_relax_fixtures() {
   ssq-eigs -q torus40.L.mtx --mass torus40.M.mtx -k 20 -o torus40.eigs
   ssq-msc -q torus40.obj torus40.eigs --vector 16 -o torus40.primal.json
   ssq-dual -q torus40.obj torus40.primal.json -o torus40.dual.json
-  ssq-relax -q torus40.obj torus40.dual.json -o torus40.param.json
+  ssq-relax -q torus40.obj torus40.dual.json --best-effort -o torus40.param.json  # any parameterization will do
 }
 # Run them with the others.
 eval "$(declare -f make_bad_input_fixtures | sed '1s/make_bad_input_fixtures/make_core_bad_input_fixtures/')"

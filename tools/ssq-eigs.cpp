@@ -256,6 +256,7 @@ int main(int argc, char** argv) {
                             : factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
                                                         : spectral::Factorization::Auto;
+    io::require_writable_folder(output);
     spectral::EigsResult result =
         spectral::solve_eigenpairs(stiffness.matrix, mass ? &mass->matrix : nullptr, options);
 

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     options.relocate = !no_relocation;
     const mesh::TriMesh mesh = io::load_mesh(mesh_path);
     const complex::Complex complex = complex::read_complex(complex_path, mesh);
+    io::require_writable_folder(output);
     log::info(std::to_string(complex.nodes.size()) + " nodes, " + std::to_string(complex.arcs.size()) + " arcs, " +
               std::to_string(complex.patches.size()) + " patches (" + complex::to_string(complex.kind) + ")");
     const param::RelaxResult result = param::relax(mesh, complex, options);

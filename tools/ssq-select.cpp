@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   return cli::run(*app, argc, argv, [&] {
     const mesh::TriMesh mesh = io::load_mesh(mesh_path);
     const spectral::EigenFile eigs = spectral::read_eigen_file(eigs_path);
+    io::require_writable_folder(output);
+    if (!winner_path.empty()) io::require_writable_folder(winner_path);
     options.vectors = vectors;
     options.target_patches = target_patches;
     if (!align.empty()) {

@@ -141,6 +141,14 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
+void require_writable_folder(const std::string& path) {
+  if (path == "-") return;
+  const std::size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+    throw IoError(path + ": cannot write into " + folder + ": " + errno_text());
+}
+
 void write_file_atomically(const std::string& path, const std::string& bytes) {
   AtomicOutput out(path);
   out.stream() << bytes;

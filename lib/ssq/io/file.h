@@ -34,6 +34,11 @@ class AtomicOutput {
   bool committed_ = false;
 };
 
+// For long stages: fails early, before any work, when `path` ("-" is
+// always fine) could not be created because its folder is missing or not writable.
+// \throw IoError "<path>: ...".
+void require_writable_folder(const std::string& path);
+
 // Convenience: writes `bytes` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& bytes);
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <mutex>
 #include <queue>
 #include <unordered_map>
 #include <string>
@@ -122,14 +123,31 @@ Distortion measure_distortion(const Atlas& atlas) {
   return d;
 }
 
+// 64-bit UMFPACK: the LU factors of a million-vertex mesh exceed 32-bit indexing.
 struct ParamSolver::State {
-  std::vector<int> Ap, Ai;
+  std::vector<SuiteSparse_long> Ap, Ai;
   void* symbolic = nullptr;
-  int n = 0;
   ~State() {
-    if (symbolic) umfpack_di_free_symbolic(&symbolic);
+    if (symbolic) umfpack_dl_free_symbolic(&symbolic);
   }
 };
+
+namespace {
+
+// UMFPACK's dense kernels call the system BLAS, which need not be safe to
+// call from several threads at once (OpenBLAS built without threads is
+// not): parameterizations relaxed in parallel (ssq-select) factor one at a time.
+std::mutex g_umfpack;
+
+std::string umfpack_failure(const std::string& what, SuiteSparse_long status, int unknowns) {
+  std::string text = "UMFPACK " + what + " of the parameterization system (" + std::to_string(unknowns) +
+                     " unknowns) failed (status " + std::to_string(status) + ")";
+  if (status == UMFPACK_ERROR_out_of_memory) text += ": out of memory";
+  if (status == UMFPACK_WARNING_singular_matrix) text += ": singular";
+  return text;
+}
+
+}  // namespace
 
 ParamSolver::ParamSolver() : state_(std::make_unique<State>()) {}
 ParamSolver::~ParamSolver() = default;
@@ -169,36 +187,34 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   Eigen::SparseMatrix<double> A(2 * n, 2 * n);
   A.setFromTriplets(triplets.begin(), triplets.end());
   A.makeCompressed();
-  const int* Ap = A.outerIndexPtr();
-  const int* Ai = A.innerIndexPtr();
-  const int nnz = static_cast<int>(A.nonZeros());
+  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + 2 * n + 1);
+  std::vector<SuiteSparse_long> Ai(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   State& s = *state_;
-  reused_ = s.symbolic && s.n == 2 * n && std::equal(s.Ap.begin(), s.Ap.end(), Ap, Ap + 2 * n + 1) &&
-            static_cast<int>(s.Ai.size()) == nnz && std::equal(s.Ai.begin(), s.Ai.end(), Ai);
+  const std::lock_guard<std::mutex> lock(g_umfpack);
+  reused_ = s.symbolic && s.Ap == Ap && s.Ai == Ai;
   double info[UMFPACK_INFO], control[UMFPACK_CONTROL];
-  umfpack_di_defaults(control);
+  umfpack_dl_defaults(control);
   if (!reused_) {
-    if (s.symbolic) umfpack_di_free_symbolic(&s.symbolic);
+    if (s.symbolic) umfpack_dl_free_symbolic(&s.symbolic);
     s.symbolic = nullptr;
-    if (umfpack_di_symbolic(2 * n, 2 * n, Ap, Ai, A.valuePtr(), &s.symbolic, control, info) != UMFPACK_OK)
-      throw NumericalError("UMFPACK symbolic analysis of the parameterization system failed (status " +
-                           std::to_string(static_cast<int>(info[UMFPACK_STATUS])) + ")");
-    s.n = 2 * n;
-    s.Ap.assign(Ap, Ap + 2 * n + 1);
-    s.Ai.assign(Ai, Ai + nnz);
+    const SuiteSparse_long status =
+        umfpack_dl_symbolic(2 * n, 2 * n, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
+    if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * n));
+    s.Ap.swap(Ap);
+    s.Ai.swap(Ai);
   }
   void* numeric = nullptr;
-  const int status = umfpack_di_numeric(Ap, Ai, A.valuePtr(), s.symbolic, &numeric, control, info);
+  const SuiteSparse_long status =
+      umfpack_dl_numeric(s.Ap.data(), s.Ai.data(), A.valuePtr(), s.symbolic, &numeric, control, info);
   if (status != UMFPACK_OK) {
-    if (numeric) umfpack_di_free_numeric(&numeric);
-    throw NumericalError("UMFPACK could not factorize the parameterization system (status " +
-                         std::to_string(status) + (status == UMFPACK_WARNING_singular_matrix ? ": singular" : "") + ")");
+    if (numeric) umfpack_dl_free_numeric(&numeric);
+    throw NumericalError(umfpack_failure("factorization", status, 2 * n));
   }
   Eigen::VectorXd x(2 * n);
-  const int solved = umfpack_di_solve(UMFPACK_A, Ap, Ai, A.valuePtr(), x.data(), rhs.data(), numeric, control, info);
-  umfpack_di_free_numeric(&numeric);
-  if (solved != UMFPACK_OK || !x.allFinite())
-    throw NumericalError("UMFPACK could not solve the parameterization system (status " + std::to_string(solved) + ")");
+  const SuiteSparse_long solved = umfpack_dl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), A.valuePtr(), x.data(), rhs.data(),
+                                                   numeric, control, info);
+  umfpack_dl_free_numeric(&numeric);
+  if (solved != UMFPACK_OK || !x.allFinite()) throw NumericalError(umfpack_failure("solve", solved, 2 * n));
   for (int v = 0; v < nv; ++v)
     if (index[v] >= 0) atlas.set_uv(v, x.segment<2>(2 * index[v]));
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
