@@ -122,9 +122,7 @@ void own_by_regions(const mesh::TriMesh& mesh, const Complex& primal, const std:
     for (int h : mesh.outgoing_halfedges(v)) {
       const int p = region_patch[find(h)];
       if (p < 0) continue;
-      const Eigen::Vector3d a = mesh.position(mesh.head(h)) - mesh.position(v);
-      const Eigen::Vector3d b = mesh.position(mesh.opposite(h)) - mesh.position(v);
-      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+      const double angle = mesh.corner_angle(h);
       auto it = std::find_if(share.begin(), share.end(), [&](const auto& x) { return x.first == p; });
       if (it == share.end()) share.push_back({p, angle});
       else it->second += angle;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <tuple>
 
@@ -150,6 +151,18 @@ std::vector<int> TriMesh::one_ring(int v) const {
   // On the boundary the fan ends with a neighbour reached only through prev().
   if (is_boundary_vertex_[v]) ring.push_back(tail(prev(last)));
   return ring;
+}
+
+int TriMesh::halfedge(int from, int to) const {
+  for (int h : outgoing_halfedges(from))
+    if (head(h) == to) return h;
+  return -1;
+}
+
+double TriMesh::corner_angle(int h) const {
+  const Eigen::Vector3d p = position(tail(h));
+  const Eigen::Vector3d a = position(head(h)) - p, b = position(opposite(h)) - p;
+  return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 Eigen::Vector3d TriMesh::face_normal(int f) const {

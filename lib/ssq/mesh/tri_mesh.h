@@ -59,6 +59,10 @@ class TriMesh {
   std::vector<int> outgoing_halfedges(int v) const;
   // Neighbours of v in counter-clockwise order (the one-ring).
   std::vector<int> one_ring(int v) const;
+  // The half-edge from → to, -1 when they are not adjacent.
+  int halfedge(int from, int to) const;
+  // Interior angle of face(h) at tail(h), in radians.
+  double corner_angle(int h) const;
   int valence(int v) const { return valence_[v]; }
 
   // Boundary loops as vertex sequences, each following the boundary half-edges.

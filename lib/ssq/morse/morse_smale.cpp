@@ -548,9 +548,7 @@ struct Tracer {
       for (int h : mesh.outgoing_halfedges(v)) {
         const int p = region_patch[find_root(parent, h)];
         if (p < 0) throw std::logic_error("a region of the surface belongs to no patch");
-        const Eigen::Vector3d a = mesh.position(mesh.head(h)) - mesh.position(v);
-        const Eigen::Vector3d b = mesh.position(mesh.opposite(h)) - mesh.position(v);
-        const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+        const double angle = mesh.corner_angle(h);
         auto it = std::find_if(share.begin(), share.end(), [&](const auto& s) { return s.first == p; });
         if (it == share.end()) share.push_back({p, angle});
         else it->second += angle;

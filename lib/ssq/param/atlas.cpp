@@ -22,12 +22,6 @@ struct ArcOnEdge {
   bool along = true;
 };
 
-int find_halfedge(const TriMesh& mesh, int from, int to) {
-  for (int h : mesh.outgoing_halfedges(from))
-    if (mesh.head(h) == to) return h;
-  return -1;
-}
-
 // Position of `to` counter-clockwise around v, counted from `from`.
 int ccw_offset(const TriMesh& mesh, int v, int from, int to) {
   const std::vector<int> ring = mesh.one_ring(v);
@@ -38,12 +32,6 @@ int ccw_offset(const TriMesh& mesh, int v, int from, int to) {
     if (ring[i] == to) i_to = i;
   }
   return ((i_to - i_from) % n + n) % n;
-}
-
-double corner_angle(const TriMesh& mesh, int h) {
-  const Eigen::Vector3d p = mesh.position(mesh.tail(h));
-  const Eigen::Vector3d a = mesh.position(mesh.head(h)) - p, b = mesh.position(mesh.opposite(h)) - p;
-  return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 bool same(const Transition& a, const Transition& b) {
@@ -63,7 +51,7 @@ class Builder {
     for (int a = 0; a < static_cast<int>(c_.arcs.size()); ++a) {
       const auto& path = c_.arcs[a].path;
       for (int i = 0; i + 1 < static_cast<int>(path.size()); ++i) {
-        const int h = find_halfedge(mesh_, path[i], path[i + 1]);
+        const int h = mesh_.halfedge(path[i], path[i + 1]);
         if (h < 0) throw InputError(source_ + ": arc " + std::to_string(a) + " is not a chain of mesh edges");
         const int e = mesh_.edge(h);
         for (const ArcOnEdge& other : edge_arcs[e])
@@ -131,7 +119,7 @@ class Builder {
     const auto& path = c_.arcs[end / 2].path;
     const int n = static_cast<int>(path.size());
     const int a = end % 2 == 0 ? path[0] : path[n - 1], b = end % 2 == 0 ? path[1] : path[n - 2];
-    return mesh_.edge(find_halfedge(mesh_, a, b));
+    return mesh_.edge(mesh_.halfedge(a, b));
   }
 
   // Whether arc-end x comes before y counter-clockwise within the block of ends
@@ -549,7 +537,7 @@ int Atlas::build_gauges() {
     if (vertex_patch_[v] < 0) continue;
     const std::vector<int> fan = mesh.outgoing_halfedges(v);
     std::map<int, double> share;
-    for (int h : fan) share[face_patch_[TriMesh::face(h)]] += corner_angle(mesh, h);
+    for (int h : fan) share[face_patch_[TriMesh::face(h)]] += mesh.corner_angle(h);
     int best_patch = -1;
     double best_share = -1;
     for (const auto& [p, s] : share)
@@ -557,8 +545,8 @@ int Atlas::build_gauges() {
     int start = 0;
     double best_angle = -1;
     for (int i = 0; i < static_cast<int>(fan.size()); ++i)
-      if (face_patch_[TriMesh::face(fan[i])] == best_patch && corner_angle(mesh, fan[i]) > best_angle)
-        start = i, best_angle = corner_angle(mesh, fan[i]);
+      if (face_patch_[TriMesh::face(fan[i])] == best_patch && mesh.corner_angle(fan[i]) > best_angle)
+        start = i, best_angle = mesh.corner_angle(fan[i]);
     vertex_patch_[v] = best_patch;
     const int d = static_cast<int>(fan.size());
     gauge_[fan[start]] = Transition{};
@@ -686,13 +674,13 @@ int Atlas::regrow_patches() {
 }
 
 Eigen::Vector2d Atlas::node_point_from(int v, int n) const {
-  const int h = find_halfedge(*mesh_, v, n);
+  const int h = mesh_->halfedge(v, n);
   return node_point(h);
 }
 
 bool Atlas::move_node(int from, int to) {
   if (vertex_patch_[from] >= 0 || vertex_patch_[to] < 0) return false;
-  const int h_from_to = find_halfedge(*mesh_, from, to);
+  const int h_from_to = mesh_->halfedge(from, to);
   if (h_from_to < 0) return false;
   const std::vector<int> fan = mesh_->outgoing_halfedges(from);
   int node = -1;

@@ -2,7 +2,6 @@
 // Globally smooth parameterization (§5.1, Eqs. 6–7) and iterative relaxation
 // of the complex (§5.2): solve, swap out-of-range vertices across patch
 // boundaries, relocate nodes, until nothing improves.
-#include <Eigen/Core>
 #include <memory>
 #include <vector>
 
@@ -10,18 +9,10 @@
 #include "ssq/mesh/tri_mesh.h"
 #include "ssq/param/atlas.h"
 #include "ssq/param/chart_locator.h"
+#include "ssq/param/param_solver.h"
+#include "ssq/param/trace_arcs.h"
 
 namespace ssq::param {
-
-// Edge weights of Eq. 6, normalised per vertex to sum to 1. Cotangent weights
-// (Eq. 2) where they are all positive; a vertex with a non-positive cotangent
-// weight (obtuse or sliver triangles, which can fold the map) uses mean-value
-// weights (Floater 2003), which are always positive, for its whole row.
-struct EdgeWeights {
-  std::vector<double> weight;       // per half-edge h = i→j: w̄_ij
-  int mean_value_vertices = 0;      // rows that fell back to mean-value weights
-};
-EdgeWeights harmonic_weights(const mesh::TriMesh& mesh);
 
 // Parametric distortion of the chart maps, per triangle J = d(s,t)/d(surface):
 // d = σ1/σ2 + σ2/σ1 with σ1 ≥ σ2 its singular values (2 for a conformal map);
@@ -36,42 +27,10 @@ struct Distortion {
 };
 Distortion measure_distortion(const Atlas& atlas);
 
-// Solves Eq. 7 for the coordinates of every regular vertex in its own chart
-// with UMFPACK (the system is not symmetric). The symbolic analysis is kept
-// and reused while the sparsity pattern (the set of regular vertices) holds.
-class ParamSolver {
- public:
-  ParamSolver();
-  ~ParamSolver();
-  ParamSolver(const ParamSolver&) = delete;
-  ParamSolver& operator=(const ParamSolver&) = delete;
-  // \throw NumericalError when the matrix is singular.
-  void solve(Atlas& atlas, const EdgeWeights& weights);
-  bool last_reused_pattern() const { return reused_; }
-  double last_seconds() const { return seconds_; }
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
-  bool reused_ = false;
-  double seconds_ = 0;
-};
-
 // The face charts for point location: each face in the chart of its first
 // regular vertex (so that faces follow their vertices' patches after swaps).
 FaceCharts face_charts(const Atlas& atlas);
 std::vector<SideGluing> side_gluings(const Atlas& atlas);
-
-// Traces every arc's parametric boundary (the side of its left patch's square)
-// over the mesh and snaps it to a chain of mesh edges between its nodes'
-// vertices. Returns one path per arc.
-std::vector<std::vector<int>> trace_arcs(const Atlas& atlas, const ChartLocator& locator);
-// Arcs that snap onto one first edge at a node although the parameterization
-// separates them (they leave it within one triangle's angle) get distinct
-// first neighbours in their cyclic order, moving each as little as possible.
-void separate_at_nodes(const Atlas& atlas, std::vector<std::vector<int>>& paths);
-// Mesh edges used by more than one of the paths (merged paths).
-int count_merged_edges(const mesh::TriMesh& mesh, const std::vector<std::vector<int>>& paths);
 
 struct IterationRecord {
   int iteration = 0;

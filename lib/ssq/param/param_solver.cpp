@@ -1,0 +1,164 @@
+#include "ssq/param/param_solver.h"
+
+#include <umfpack.h>
+
+#include <Eigen/SparseCore>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <string>
+
+#include "ssq/util/errors.h"
+
+namespace ssq::param {
+namespace {
+
+using mesh::TriMesh;
+
+double cot_at(const TriMesh& mesh, int h) {  // cotangent of the angle opposite half-edge h
+  const Eigen::Vector3d o = mesh.position(mesh.opposite(h));
+  const Eigen::Vector3d a = mesh.position(mesh.tail(h)) - o, b = mesh.position(mesh.head(h)) - o;
+  const double s = a.cross(b).norm();
+  return s > 1e-300 ? a.dot(b) / s : 0.0;
+}
+
+// 2×2 rotation block R^k.
+Eigen::Matrix2d rotation_block(int k) {
+  Eigen::Matrix2d R;
+  switch (k % 4) {
+    case 1: R << 0, -1, 1, 0; break;
+    case 2: R << -1, 0, 0, -1; break;
+    case 3: R << 0, 1, -1, 0; break;
+    default: R << 1, 0, 0, 1;
+  }
+  return R;
+}
+
+}  // namespace
+
+EdgeWeights harmonic_weights(const mesh::TriMesh& mesh) {
+  EdgeWeights out;
+  out.weight.assign(mesh.num_halfedges(), 0.0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const std::vector<int> fan = mesh.outgoing_halfedges(v);
+    bool positive = true;
+    for (int h : fan) {
+      const double w = 0.5 * (cot_at(mesh, h) + cot_at(mesh, mesh.twin(h)));
+      out.weight[h] = w;
+      positive = positive && w > 1e-12;
+    }
+    if (!positive) {
+      ++out.mean_value_vertices;
+      for (int h : fan) {
+        // Mean-value weight: (tan(δ/2) + tan(γ/2)) / |e|, δ and γ the angles at v beside edge h.
+        const double len = (mesh.position(mesh.head(h)) - mesh.position(v)).norm();
+        // δ in face(h); γ in the face of twin(h), whose half-edge leaving v is next(twin(h)).
+        const double delta = mesh.corner_angle(h), gamma = mesh.corner_angle(TriMesh::next(mesh.twin(h)));
+        out.weight[h] = (std::tan(delta / 2) + std::tan(gamma / 2)) / std::max(len, 1e-300);
+      }
+    }
+    double sum = 0;
+    for (int h : fan) sum += out.weight[h];
+    for (int h : fan) out.weight[h] /= sum;
+  }
+  return out;
+}
+
+// 64-bit UMFPACK: the LU factors of a million-vertex mesh exceed 32-bit indexing.
+struct ParamSolver::State {
+  std::vector<SuiteSparse_long> Ap, Ai;
+  void* symbolic = nullptr;
+  ~State() {
+    if (symbolic) umfpack_dl_free_symbolic(&symbolic);
+  }
+};
+
+namespace {
+
+// UMFPACK's dense kernels call the system BLAS, which need not be safe to
+// call from several threads at once (OpenBLAS built without threads is
+// not): parameterizations relaxed in parallel (ssq-select) factor one at a time.
+std::mutex g_umfpack;
+
+std::string umfpack_failure(const std::string& what, SuiteSparse_long status, int unknowns) {
+  std::string text = "UMFPACK " + what + " of the parameterization system (" + std::to_string(unknowns) +
+                     " unknowns) failed (status " + std::to_string(status) + ")";
+  if (status == UMFPACK_ERROR_out_of_memory) text += ": out of memory";
+  if (status == UMFPACK_WARNING_singular_matrix) text += ": singular";
+  return text;
+}
+
+}  // namespace
+
+ParamSolver::ParamSolver() : state_(std::make_unique<State>()) {}
+ParamSolver::~ParamSolver() = default;
+
+void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
+  const auto start = std::chrono::steady_clock::now();
+  const TriMesh& mesh = atlas.mesh();
+  const int nv = mesh.num_vertices();
+  std::vector<int> index(nv, -1);
+  int n = 0;
+  for (int v = 0; v < nv; ++v)
+    if (!atlas.is_node_vertex(v)) index[v] = n++;
+  if (n == 0) return;
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<std::size_t>(n) * 30);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
+  for (int v = 0; v < nv; ++v) {
+    const int r = index[v];
+    if (r < 0) continue;
+    triplets.emplace_back(2 * r, 2 * r, 1.0);
+    triplets.emplace_back(2 * r + 1, 2 * r + 1, 1.0);
+    for (int h : mesh.outgoing_halfedges(v)) {
+      const int j = mesh.head(h);
+      const double w = weights.weight[h];
+      if (index[j] < 0) {
+        rhs.segment<2>(2 * r) += w * atlas.node_point(h);
+        continue;
+      }
+      const Transition T = atlas.transition(h);
+      const Eigen::Matrix2d R = rotation_block(T.rotation);
+      // All four entries, zeros included, so that the pattern does not depend on the rotations.
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) triplets.emplace_back(2 * r + a, 2 * index[j] + b, -w * R(a, b));
+      rhs.segment<2>(2 * r) += w * T.translation;
+    }
+  }
+  Eigen::SparseMatrix<double> A(2 * n, 2 * n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  A.makeCompressed();
+  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + 2 * n + 1);
+  std::vector<SuiteSparse_long> Ai(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  State& s = *state_;
+  const std::lock_guard<std::mutex> lock(g_umfpack);
+  reused_ = s.symbolic && s.Ap == Ap && s.Ai == Ai;
+  double info[UMFPACK_INFO], control[UMFPACK_CONTROL];
+  umfpack_dl_defaults(control);
+  if (!reused_) {
+    if (s.symbolic) umfpack_dl_free_symbolic(&s.symbolic);
+    s.symbolic = nullptr;
+    const SuiteSparse_long status =
+        umfpack_dl_symbolic(2 * n, 2 * n, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
+    if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * n));
+    s.Ap.swap(Ap);
+    s.Ai.swap(Ai);
+  }
+  void* numeric = nullptr;
+  const SuiteSparse_long status =
+      umfpack_dl_numeric(s.Ap.data(), s.Ai.data(), A.valuePtr(), s.symbolic, &numeric, control, info);
+  if (status != UMFPACK_OK) {
+    if (numeric) umfpack_dl_free_numeric(&numeric);
+    throw NumericalError(umfpack_failure("factorization", status, 2 * n));
+  }
+  Eigen::VectorXd x(2 * n);
+  const SuiteSparse_long solved = umfpack_dl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), A.valuePtr(), x.data(), rhs.data(),
+                                                   numeric, control, info);
+  umfpack_dl_free_numeric(&numeric);
+  if (solved != UMFPACK_OK || !x.allFinite()) throw NumericalError(umfpack_failure("solve", solved, 2 * n));
+  for (int v = 0; v < nv; ++v)
+    if (index[v] >= 0) atlas.set_uv(v, x.segment<2>(2 * index[v]));
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace ssq::param
