@@ -34,10 +34,6 @@ int ccw_offset(const TriMesh& mesh, int v, int from, int to) {
   return ((i_to - i_from) % n + n) % n;
 }
 
-bool same(const Transition& a, const Transition& b) {
-  return a.rotation == b.rotation && (a.translation - b.translation).norm() < 1e-6;
-}
-
 // Builds the lateral order of merged arcs and everything that follows from it.
 class Builder {
  public:
@@ -554,7 +550,7 @@ int Atlas::build_gauges() {
       const int h = fan[(start + i) % d], prev_h = fan[(start + i - 1) % d];
       const Transition g = edge_transition_[h] * gauge_[prev_h];
       if (i == d) {
-        if (!same(g, gauge_[h])) ++defects_;
+        if (!g.same_as(gauge_[h])) ++defects_;
       } else {
         gauge_[h] = g;
       }

@@ -88,14 +88,11 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
   };
   std::vector<Queued> queue;
   bool seeding = true;
-  auto same = [](const Transition& a, const Transition& b) {
-    return a.rotation == b.rotation && (a.translation - b.translation).squaredNorm() < 1e-6;
-  };
   auto offer = [&](int f, const Transition& X, int depth) {
     auto& tried = tried_[f];
     if (!seeding && !tried.empty()) return;
     for (const Transition& Y : tried)
-      if (same(X, Y)) return;
+      if (X.same_as(Y)) return;
     if (tried.empty()) touched.push_back(f);
     tried.push_back(X);
     std::array<Eigen::Vector2d, 3> q;

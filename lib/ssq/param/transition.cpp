@@ -24,6 +24,10 @@ Transition Transition::inverse() const {
 
 bool Transition::is_identity() const { return rotation == 0 && translation.norm() < 1e-9; }
 
+bool Transition::same_as(const Transition& other) const {
+  return rotation == other.rotation && (translation - other.translation).norm() < 1e-6;
+}
+
 Transition operator*(const Transition& a, const Transition& b) {
   Transition c;
   c.rotation = (a.rotation + b.rotation) % 4;

@@ -15,6 +15,8 @@ struct Transition {
   Eigen::Vector2d apply(const Eigen::Vector2d& x) const;
   Transition inverse() const;
   bool is_identity() const;
+  // Same rotation and (integer) translation.
+  bool same_as(const Transition& other) const;
   // (a * b)(x) = a(b(x)).
   friend Transition operator*(const Transition& a, const Transition& b);
 };
