@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
-#include <tuple>
-#include <unordered_map>
 
 namespace ssq::param {
 namespace {
@@ -108,6 +105,7 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
   seeding = false;
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const auto [f, X, depth] = queue[qi];
+    if (depth == kMaxDepth) continue;  // further out a covering triangle is an overlap, never the answer
     for (int k = 0; k < 3; ++k) {
       const int h = 3 * f + k;
       offer(mesh::TriMesh::face(mesh.twin(h)), X * face_transition(mesh, *charts_, h), depth + 1);
@@ -152,7 +150,6 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
     for (int i : *list) {
       const Eigen::Vector3d l = barycentric(entries[i].uv, st);
       const double m = l.minCoeff();
-      if (entries[i].depth > kMaxDepth) continue;
       const int depth = m >= -1e-9 ? entries[i].depth : std::numeric_limits<int>::max();
       if (depth < best_depth || (depth == best_depth && m > best))
         best = m, best_depth = depth, hit.face = entries[i].face, hit.barycentric = l;
@@ -163,21 +160,16 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
     hit.barycentric /= hit.barycentric.sum();
     return hit;
   }
-  // Not covered (a fold or a hole in the chart): the nearest near triangle
-  // among those bucketed in the first ring of cells around the point that has any.
-  auto near = [&](int i) { return entries[i].depth <= kMaxDepth; };
-  std::vector<int> candidates;
-  std::copy_if(large_[patch].begin(), large_[patch].end(), std::back_inserter(candidates), near);
-  const std::size_t large_near = candidates.size();
-  for (int r = 0; r < n && candidates.size() == large_near; ++r)
+  // Not covered (a fold or a hole in the chart): the nearest triangle among
+  // those bucketed in the first ring of cells around the point that has any.
+  std::vector<int> candidates(large_[patch]);
+  for (int r = 0; r < n && candidates.size() == large_[patch].size(); ++r)
     for (int j = std::max(0, b - r); j <= std::min(n - 1, b + r); ++j)
       for (int i = std::max(0, a - r); i <= std::min(n - 1, a + r); ++i)
         if (std::max(std::abs(i - a), std::abs(j - b)) == r) {
           const auto& cell = buckets_[patch][static_cast<std::size_t>(j) * n + i];
-          std::copy_if(cell.begin(), cell.end(), std::back_inserter(candidates), near);
+          candidates.insert(candidates.end(), cell.begin(), cell.end());
         }
-  if (candidates.empty())
-    for (int i = 0; i < static_cast<int>(entries.size()); ++i) candidates.push_back(i);
   double best_distance = std::numeric_limits<double>::infinity();
   for (int index : candidates) {
     const Entry& e = entries[index];

@@ -42,21 +42,30 @@ class Runner {
       : options_(options), report_(report), folder_(folder) {}
 
   // Runs tool `name` with `args` in the work folder; a failure stops the pipeline.
-  void stage(const std::string& label, const std::string& tool, std::vector<std::string> args) {
-    const ProcessResult result = launch(label, tool, args);
-    if (result.exit_status != 0)
-      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " +
-                            std::to_string(result.exit_status) + "); work files in " + folder_,
-                        result.exit_status);
+  void stage(const std::string& label, const std::string& tool, const std::vector<std::string>& args) {
+    const int status = attempt(label, tool, args);
+    if (status != 0)
+      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(status) +
+                            "); work files in " + folder_,
+                        status);
   }
 
-  // The same, but a failure is returned (and commented out in the script) for the caller to recover from.
-  int attempt(const std::string& label, const std::string& tool, std::vector<std::string> args) {
-    const ProcessResult result = launch(label, tool, args);
+  // The same, but a failure is returned for the caller to recover from; the
+  // script keeps the failed command as a comment, so that it re-runs as it went.
+  int attempt(const std::string& label, const std::string& tool, const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
+    argv.insert(argv.end(), args.begin(), args.end());
+    if (options_.quiet) argv.push_back("--quiet");
+    log::info("[" + std::to_string(report_.stages.size() + 1) + "] " + label);
+    std::string line;
+    for (const auto& a : argv) line += (line.empty() ? "" : " ") + shell_quote(a);
+    const ProcessResult result = run_process(argv);
+    report_.stages.push_back({label, argv, result.wall_seconds, result.peak_memory_kb});
     if (result.exit_status != 0) {
-      script_.insert(script_.rfind('\n', script_.size() - 2) + 1, "# failed (status " + std::to_string(result.exit_status) + "): ");
+      line = "# failed (status " + std::to_string(result.exit_status) + "): " + line;
       log::info("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(result.exit_status) + ")");
     }
+    script_ += line + "\n";
     return result.exit_status;
   }
 
@@ -64,19 +73,6 @@ class Runner {
   const std::string& script() const { return script_; }
 
  private:
-  ProcessResult launch(const std::string& label, const std::string& tool, std::vector<std::string> args) {
-    std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
-    argv.insert(argv.end(), args.begin(), args.end());
-    if (options_.quiet) argv.push_back("--quiet");
-    log::info("[" + std::to_string(report_.stages.size() + 1) + "] " + label);
-    std::string line;
-    for (const auto& a : argv) line += (line.empty() ? "" : " ") + shell_quote(a);
-    script_ += line + "\n";
-    const ProcessResult result = run_process(argv);
-    report_.stages.push_back({label, argv, result.wall_seconds, result.peak_memory_kb});
-    return result;
-  }
-
   const QuadrangulateOptions& options_;
   QuadrangulateReport& report_;
   std::string folder_;
@@ -170,34 +166,35 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
                                           "--threads", std::to_string(options.threads)};
   select_args.insert(select_args.end(), candidates.begin(), candidates.end());
   run.stage("select the base complex", "ssq-select", select_args);
-  report.choice = io::read_document(run.file("select.json"), "select")["winner"];
+  const io::Json selection = io::read_document(run.file("select.json"), "select");
+  report.choice = selection["winner"];
 
   // The winner's relaxation may still fail (merged paths left, a fold): then
-  // the next candidates of the ranking, rebuilt as ssq-select built them.
-  const io::Json ranking = io::read_document(run.file("select.json"), "select")["ranking"];
+  // the next relaxed candidates of the ranking, rebuilt as ssq-select built them.
+  const io::Json& ranking = selection["ranking"];
   std::string complex_file = run.file("complex.json");
-  int status = 0;
-  for (std::size_t i = 0;; ++i) {
-    status = run.attempt("relax and parameterize", "ssq-relax", {input, complex_file, "-o", run.file("param.json")});
+  std::size_t next = 1;  // ranking[0] is the winner
+  for (std::size_t tried = 1;; ++tried) {
+    const int status =
+        run.attempt("relax and parameterize", "ssq-relax", {input, complex_file, "-o", run.file("param.json")});
     if (status == 0) break;
-    std::size_t next = i + 1;
     while (next < ranking.size() && !ranking[next]["relaxed"].get<bool>()) ++next;
     if (status != 1 || next >= ranking.size() || next > kRelaxationAttempts)
       throw StageFailed("stage 'relax and parameterize' failed (ssq-relax exited with status " + std::to_string(status) +
-                            ") for " + std::to_string(i + 1) + " candidates; work files in " + folder,
+                            ") for " + std::to_string(tried) + " candidates; work files in " + folder,
                         status);
-    i = next - 1;
     const io::Json& candidate = ranking[next];
     const std::string vector = std::to_string(candidate["vector"].get<int>());
-    const std::string primal = run.file("complex." + vector + ".json");
+    complex_file = run.file("complex." + vector + ".json");
     run.stage("complex of candidate " + std::to_string(next + 1) + " (vector " + vector + ")", "ssq-msc",
-              {input, eigs, "--vector", vector, "-o", primal});
-    complex_file = primal;
+              {input, eigs, "--vector", vector, "-o", complex_file});
     if (candidate["kind"].get<std::string>() == "dual") {
+      const std::string primal = complex_file;
       complex_file = run.file("dual." + vector + ".json");
       run.stage("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file});
     }
     report.choice = candidate;
+    ++next;
   }
   run.stage("remesh", "ssq-remesh",
             {input, run.file("param.json"), "--target-faces", std::to_string(report.target_faces), "-o", options.output});
