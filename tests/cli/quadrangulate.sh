@@ -4,8 +4,7 @@
 # the same bytes, and pipeline.json records every stage.
 source "$(dirname "$0")/lib.sh"
 
-ssq-generate -q sphere --subdivisions 4 -o round.obj
-awk '/^v / { printf "v %.17g %.17g %.17g\n", $2, 0.9 * $3, 0.8 * $4; next } { print }' round.obj >ellipsoid.obj
+make_ellipsoid ellipsoid.obj
 for target in 600 3000; do
   ssq-quadrangulate -q ellipsoid.obj -o "quads$target.obj" --target-faces "$target" --keep "work$target" 2>/dev/null ||
     fail "ssq-quadrangulate --target-faces $target failed"

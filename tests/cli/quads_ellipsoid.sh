@@ -14,8 +14,7 @@
 # of at most 10 degrees (the primal one of eigenvector 32 reaches 10.8).
 source "$(dirname "$0")/lib.sh"
 
-ssq-generate -q sphere --subdivisions 4 -o round.obj
-awk '/^v / { printf "v %.17g %.17g %.17g\n", $2, 0.9 * $3, 0.8 * $4; next } { print }' round.obj >ellipsoid.obj
+make_ellipsoid ellipsoid.obj
 ssq-laplace -q ellipsoid.obj --mass M.mtx -o L.mtx
 ssq-eigs -q L.mtx --mass M.mtx -k 34 -o ellipsoid.eigs
 for case in d15 d31 p31; do

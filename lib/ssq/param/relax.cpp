@@ -179,6 +179,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   std::unique_ptr<Atlas> best;
   Distortion best_distortion;
   int best_merged = 0;
+  std::vector<std::vector<int>> best_arcs;  // the best parameterization's arcs, separated at the nodes
   int stale = 0;  // iterations since the last improvement
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     IterationRecord record;
@@ -205,6 +206,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
       best = std::make_unique<Atlas>(*atlas);
       best_distortion = record.distortion;
       best_merged = record.merged_edges;
+      best_arcs = separated;
     }
     stale = improved ? 0 : stale + 1;
     if (options.relocate) record.relocations = relocate_nodes(*atlas, weights, traced);
@@ -227,13 +229,9 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   result.atlas = std::move(best);
   result.distortion = best_distortion;
   result.relaxed = result.atlas->complex();
-  const FaceCharts charts = face_charts(*result.atlas);
-  const ChartLocator locator(mesh, charts, side_gluings(*result.atlas));
-  auto traced = trace_arcs(*result.atlas, locator);
-  separate_at_nodes(*result.atlas, traced);
-  for (std::size_t a = 0; a < traced.size(); ++a) result.relaxed.arcs[a].path = traced[a];
+  for (std::size_t a = 0; a < best_arcs.size(); ++a) result.relaxed.arcs[a].path = best_arcs[a];
   result.relaxed.vertex_patch = result.atlas->vertex_patches();
-  result.merged_edges = count_merged_edges(mesh, traced);
+  result.merged_edges = best_merged;
   for (int v = 0; v < mesh.num_vertices(); ++v) result.unknowns += !result.atlas->is_node_vertex(v);
   return result;
 }
