@@ -4,9 +4,10 @@ find_package(Catch2 2 REQUIRED)
 file(GLOB_RECURSE SSQ_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/test_*.cpp)
 add_executable(ssq_unit_tests unit/main.cpp ${SSQ_UNIT_TEST_SOURCES})
 target_link_libraries(ssq_unit_tests PRIVATE ssq Catch2::Catch2)
-target_include_directories(ssq_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_include_directories(ssq_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 target_compile_definitions(ssq_unit_tests PRIVATE
   SSQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SSQ_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
   SSQ_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 include(${Catch2_DIR}/Catch.cmake OPTIONAL RESULT_VARIABLE SSQ_CATCH_CMAKE)
 if(SSQ_CATCH_CMAKE)

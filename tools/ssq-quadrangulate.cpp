@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->excludes(faces);
   app->add_option("--keep", options.keep_folder, "Keep every intermediate file (and commands.sh) in this folder");
+  app->add_option("--density", options.preferred_density,
+                  "Preferred d × d quads per patch: the face target divided by d² gives the patch count")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
   app->add_option("--coarse-vertices", options.coarse_vertices, "Size of the band-search approximation (§3.2)")
       ->check(CLI::Range(50, 100000))
       ->capture_default_str();

@@ -303,8 +303,9 @@ struct Tracer {
         for (int candidate : {a, b, mesh.opposite(h), mesh.opposite(mesh.twin(h))})
           if (place < 0 && extremum_at_vertex[candidate] < 0 && (pass == 1 || passed_through[candidate] == 0))
             place = candidate;
-      if (place < 0)
-        throw std::logic_error("saddle edge " + std::to_string(a) + "-" + std::to_string(b) + " surrounded by extrema");
+      // All four taken (ties and cancellations on a coarse mesh): the nearest
+      // vertex free of extrema, reached from the edge by a connecting path.
+      if (place < 0) place = nearest_free_vertex(a, b, extremum_at_vertex);
       a = place;
       saddle_of_edge[e] = static_cast<int>(saddle_node.size());
       saddle_node.push_back(static_cast<int>(c.nodes.size()));
@@ -390,16 +391,80 @@ struct Tracer {
     return c;
   }
 
+  // Breadth first from the ends of edge a-b to the nearest vertex that hosts no extremum.
+  int nearest_free_vertex(int a, int b, const std::vector<int>& extremum_at_vertex) const {
+    std::vector<char> seen(mesh.num_vertices(), 0);
+    std::queue<int> queue;
+    for (int v : {a, b}) seen[v] = 1, queue.push(v);
+    while (!queue.empty()) {
+      const int x = queue.front();
+      queue.pop();
+      if (extremum_at_vertex[x] < 0) return x;
+      for (int h : mesh.outgoing_halfedges(x))
+        if (!seen[mesh.head(h)]) seen[mesh.head(h)] = 1, queue.push(mesh.head(h));
+    }
+    throw std::logic_error("every vertex of the component of edge " + std::to_string(a) + "-" + std::to_string(b) +
+                           " hosts an extremum");
+  }
+
+  // Whether a saddle vertex w lies off the two triangles of its edge h.
+  bool off_its_edge(int w, int h) const {
+    for (int v : {mesh.tail(h), mesh.head(h), mesh.opposite(h), mesh.opposite(mesh.twin(h))})
+      if (v == w) return false;
+    return true;
+  }
+
+  // Appends to `path` (which ends at `from`) a fewest-edge path to `to`,
+  // through vertices hosting no node where there is one.
+  void append_connection(std::vector<int>& path, int from, int to) const {
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<int> previous(mesh.num_vertices(), -1);
+      std::queue<int> queue;
+      previous[from] = from;
+      queue.push(from);
+      while (!queue.empty() && previous[to] < 0) {
+        const int x = queue.front();
+        queue.pop();
+        for (int h : mesh.outgoing_halfedges(x)) {
+          const int y = mesh.head(h);
+          if (previous[y] >= 0 || (pass == 0 && y != to && node_vertex[y])) continue;
+          previous[y] = x;
+          queue.push(y);
+        }
+      }
+      if (previous[to] < 0) continue;
+      std::vector<int> steps;
+      for (int x = to; x != from; x = previous[x]) steps.push_back(x);
+      path.insert(path.end(), steps.rbegin(), steps.rend());
+      return;
+    }
+    throw std::logic_error("no mesh path from vertex " + std::to_string(from) + " to " + std::to_string(to));
+  }
+
+  // A strip or a connection winding round a vertex can bring a path back to
+  // where it was: cut such loops so that the path is simple.
+  static void cut_loops(std::vector<int>& path) {
+    std::vector<int> simple;
+    for (int v : path) {
+      const auto seen = std::find(simple.begin(), simple.end(), v);
+      if (seen != simple.end()) simple.erase(seen + 1, simple.end());
+      else simple.push_back(v);
+    }
+    path = std::move(simple);
+  }
+
   complex::Arc descending_arc(int saddle, int w, int z) {
     complex::Arc arc;
     arc.path.push_back(w);
-    if (z != w) arc.path.push_back(z);
+    if (off_its_edge(w, saddle_halfedge[saddle])) append_connection(arc.path, w, z);
+    else if (z != w) arc.path.push_back(z);
     int x = z;
     for (int e; (e = g.vertex_edge(x)) >= 0;) {
       descending_edge[e] = 1;
       x = g.descend(x);
       arc.path.push_back(x);
     }
+    cut_loops(arc.path);
     arc.nodes = {saddle_node[saddle], node_of_vertex[x]};
     return arc;
   }
@@ -426,7 +491,8 @@ struct Tracer {
     auto other_node = [&](int v) { return node_vertex[v] && v != w && v != top; };
     complex::Arc arc;
     arc.path.push_back(w);
-    if (w != mesh.tail(h0)) {
+    if (off_its_edge(w, h0)) append_connection(arc.path, w, mesh.tail(h0));
+    else if (w != mesh.tail(h0)) {
       const bool in_first_face = w == mesh.head(h0) || w == mesh.opposite(h0);
       if (!other_node(mesh.tail(h0))) arc.path.push_back(mesh.tail(h0));
       else if (!in_first_face) arc.path.push_back(mesh.head(h0));  // a saddle off its edge must step onto it
@@ -436,15 +502,7 @@ struct Tracer {
       if (side != arc.path.back()) arc.path.push_back(side);
     }
     if (top != arc.path.back()) arc.path.push_back(top);
-    // A strip winding round a vertex can bring its side back to where it was:
-    // cut such loops so that the path is simple.
-    std::vector<int> simple;
-    for (int v : arc.path) {
-      const auto seen = std::find(simple.begin(), simple.end(), v);
-      if (seen != simple.end()) simple.erase(seen + 1, simple.end());
-      else simple.push_back(v);
-    }
-    arc.path = std::move(simple);
+    cut_loops(arc.path);
     arc.nodes = {saddle_node[saddle], node_of_face[t]};
     return arc;
   }

@@ -25,6 +25,15 @@ int irregular(const complex::Complex& c) {
   return count;
 }
 
+// A node of valence 2 is a corner of two patches whose angles there add up to
+// 2π: its quads have straight or reflex corners whatever the relaxation does
+// (the paper removes such extrema, §4.2). Such complexes come last.
+bool has_valence_two_node(const complex::Complex& c) {
+  for (int valence : c.node_valences())
+    if (valence < 3) return true;
+  return false;
+}
+
 // Runs job(i) for i in [0, n) on `threads` threads; results are written by index, so the order is deterministic.
 template <typename Job>
 void parallel_for(int n, int threads, const Job& job) {
@@ -111,9 +120,11 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
     if (work[i].candidate.failure.empty()) order_to_relax.push_back(i);
   if (options.target_patches) {
     const int target = *options.target_patches;
-    std::stable_sort(order_to_relax.begin(), order_to_relax.end(), [&](int a, int b) {
-      return std::abs(work[a].candidate.patches - target) < std::abs(work[b].candidate.patches - target);
-    });
+    auto closeness = [&](int i) {
+      return std::make_pair(has_valence_two_node(work[i].complex), std::abs(work[i].candidate.patches - target));
+    };
+    std::stable_sort(order_to_relax.begin(), order_to_relax.end(),
+                     [&](int a, int b) { return closeness(a) < closeness(b); });
   }
   const int batch = options.target_patches ? options.max_candidates : static_cast<int>(order_to_relax.size());
   int relaxed = 0;
@@ -155,7 +166,8 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
     const Candidate& c = work[i].candidate;
     // Relaxed first; with --align, those close enough to the best distortion by alignment.
     const bool in_slack = options.align && c.relaxed && c.distortion <= options.align_distortion_slack * best_distortion;
-    return std::make_tuple(!c.relaxed, !in_slack, in_slack ? -c.alignment : 0.0, c.relaxed ? c.distortion : 0.0, i);
+    return std::make_tuple(!c.relaxed, has_valence_two_node(work[i].complex), !in_slack, in_slack ? -c.alignment : 0.0,
+                           c.relaxed ? c.distortion : 0.0, i);
   };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
 

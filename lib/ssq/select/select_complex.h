@@ -39,7 +39,7 @@ struct Candidate {
 };
 
 struct Selection {
-  std::vector<Candidate> ranking;  // best first; unrelaxed and failed candidates last
+  std::vector<Candidate> ranking;  // best first: relaxed ones, those free of valence-2 nodes first, by distortion; unrelaxed and failed last
   complex::Complex winner;
 };
 

@@ -2,11 +2,17 @@
 // several closed surfaces, the torus complexes of Fig. 8, noise removal and
 // degenerate functions.
 #include <catch2/catch.hpp>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 
 #include "morse/morse_fixtures.h"
+#include "msc_fuzz_input.h"
 #include "ssq/complex/complex.h"
+#include "ssq/complex/quasi_dual.h"
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/morse/discrete_gradient.h"
@@ -130,6 +136,26 @@ TEST_CASE("degenerate functions give valid complexes", "[morse]") {
       require_consistent_ownership(*m, raw);
     }
   }
+}
+
+TEST_CASE("fields that once failed the fuzzer give valid complexes", "[morse]") {
+  // e.g. a saddle edge whose ends and opposite vertices all host extrema.
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SSQ_FUZZ_CORPUS "/msc")) {
+    if (entry.path().filename().string().rfind("regression-", 0) != 0) continue;
+    INFO(entry.path().string());
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const fuzz::MscInput input = fuzz::decode_msc_input(bytes.data(), bytes.size());
+    REQUIRE(input.mesh);
+    const complex::Complex primal = morse::morse_smale_complex(*input.mesh, input.values);
+    REQUIRE_NOTHROW(complex::validate_complex(*input.mesh, primal));
+    require_consistent_ownership(*input.mesh, primal);
+    const complex::Complex dual = complex::quasi_dual_complex(*input.mesh, primal);
+    REQUIRE_NOTHROW(complex::validate_complex(*input.mesh, dual));
+    ++replayed;
+  }
+  REQUIRE(replayed >= 2);
 }
 
 TEST_CASE("bad scalar fields are refused", "[morse]") {

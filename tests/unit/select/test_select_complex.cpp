@@ -1,0 +1,70 @@
+// Complex selection (§5.4): ranking by distortion after one relaxation step,
+// complexes with valence-2 nodes after all others.
+#include <catch2/catch.hpp>
+
+#include "morse/morse_fixtures.h"
+#include "ssq/complex/quasi_dual.h"
+#include "ssq/laplacian/mass.h"
+#include "ssq/laplacian/stiffness.h"
+#include "ssq/mesh/fingerprint.h"
+#include "ssq/mesh/generate.h"
+#include "ssq/morse/morse_smale.h"
+#include "ssq/select/select_complex.h"
+
+using namespace ssq;
+
+namespace {
+
+bool has_valence_two_node(const complex::Complex& c) {
+  for (int valence : c.node_valences())
+    if (valence < 3) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("complexes with a valence-2 node rank after every other relaxed one", "[select]") {
+  // Distinct axes: no degenerate eigenspaces, so the candidates do not depend on the BLAS.
+  mesh::TriMesh sphere = mesh::make_icosphere(3);
+  mesh::Vertices V = sphere.V();
+  V.col(1) *= 0.9;
+  V.col(2) *= 0.8;
+  const mesh::TriMesh ellipsoid(V, sphere.F());
+  spectral::EigsOptions eigs_options;
+  eigs_options.k = 16;
+  const Eigen::SparseMatrix<double> M = laplacian::mass_matrix(ellipsoid);
+  const spectral::EigsResult pairs = spectral::solve_eigenpairs(laplacian::stiffness_matrix(ellipsoid), &M, eigs_options);
+  spectral::EigenFile eigs;
+  eigs.mesh_fingerprint = mesh::fingerprint(ellipsoid);
+  eigs.problem = "generalized";
+  eigs.which = "smallest";
+  eigs.eigenvalues = pairs.eigenvalues;
+  eigs.vectors = pairs.vectors;
+  eigs.residuals = pairs.residuals;
+
+  select::SelectOptions options;
+  for (int i = 4; i < 16; ++i) options.vectors.push_back(i);  // from the second harmonics on: all have saddles
+  options.threads = 2;
+  const select::Selection selection = select::select_complex(ellipsoid, eigs, "ellipsoid eigs", options);
+
+  int with_valence_two = 0, without = 0;
+  bool seen_valence_two = false;
+  double last_distortion = 0;
+  for (const select::Candidate& c : selection.ranking) {
+    if (!c.relaxed) continue;
+    INFO("vector " << c.vector << (c.kind == complex::ComplexKind::Dual ? " dual" : " primal"));
+    const complex::Complex primal = morse::morse_smale_complex(ellipsoid, test::column(eigs.vectors, c.vector));
+    const bool low = has_valence_two_node(c.kind == complex::ComplexKind::Dual
+                                              ? complex::quasi_dual_complex(ellipsoid, primal)
+                                              : primal);
+    REQUIRE((!seen_valence_two || low));  // nothing free of them after the first one with one
+    if (low != seen_valence_two) last_distortion = 0;
+    REQUIRE(c.distortion >= last_distortion);  // by distortion within each group
+    last_distortion = c.distortion;
+    seen_valence_two = seen_valence_two || low;
+    ++(low ? with_valence_two : without);
+  }
+  REQUIRE(with_valence_two > 0);  // the second harmonics: four extrema of valence 2
+  REQUIRE(without > 0);
+  REQUIRE_FALSE(has_valence_two_node(selection.winner));
+}
