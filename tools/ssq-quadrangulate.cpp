@@ -44,7 +44,13 @@ int main(int argc, char** argv) {
     const pipeline::QuadrangulateReport report = pipeline::quadrangulate(options);
     double total = 0;
     for (const auto& s : report.stages) total += s.wall_seconds;
-    progress.done(options.output + " written; " + std::to_string(report.stages.size()) + " stages in " +
+    if (!report.valid) {
+      std::string reasons;
+      for (const auto& f : report.failures) reasons += (reasons.empty() ? "" : "; ") + f;
+      log::warning(options.output + ": the quad mesh is not valid (" + reasons + "); see ssq-quality(1)");
+    }
+    progress.done(options.output + " written (" + (report.valid ? "valid" : "not valid") + "); " +
+                  std::to_string(report.stages.size()) + " stages in " +
                   std::to_string(total) + " s" +
                   (options.keep_folder.empty() ? "" : "; work files in " + report.work_folder));
   });

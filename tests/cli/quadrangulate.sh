@@ -12,10 +12,15 @@ for target in 600 3000; do
   python3 -c "import sys; sys.exit(0 if abs($faces - $target) <= 0.15 * $target else 1)" ||
     fail "--target-faces $target gave $faces faces"
   jq -e '.valid' "work$target/quality.json" >/dev/null || fail "--target-faces $target: $(jq -c .failures "work$target/quality.json")"
+  [ "$(jq -c '[.valid, .failures]' "work$target/pipeline.json")" = "$(jq -c '[.valid, .failures]' "work$target/quality.json")" ] ||
+    fail "pipeline.json's verdict differs from quality.json's"
   stages=$(jq '.stages | length' "work$target/pipeline.json")
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
+# The last line says the result is valid; a driver that is not told --quiet says so.
+ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
+tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

@@ -200,6 +200,9 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
             {input, run.file("param.json"), "--target-faces", std::to_string(report.target_faces), "-o", options.output});
   run.stage("quality", "ssq-quality",
             {input, options.output, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
+  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  report.valid = quality["valid"].get<bool>();
+  report.failures = quality["failures"].get<std::vector<std::string>>();
 
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
@@ -218,6 +221,8 @@ io::Json to_json(const QuadrangulateReport& report) {
   document["winner"] = report.choice;
   document["stages"] = stages;
   document["work_folder"] = report.work_folder;
+  document["valid"] = report.valid;
+  document["failures"] = report.failures;
   return document;
 }
 

@@ -43,6 +43,8 @@ struct QuadrangulateReport {
   int target_patches = 0;
   io::Json choice;  // the winning candidate of ssq-select
   std::string work_folder;
+  bool valid = false;                 // ssq-quality's verdict on the output
+  std::vector<std::string> failures;  // its reasons when not valid
 };
 
 // A stage that exited non-zero: its status becomes the driver's.
