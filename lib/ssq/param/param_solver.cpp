@@ -97,32 +97,37 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   const auto start = std::chrono::steady_clock::now();
   const TriMesh& mesh = atlas.mesh();
   const int nv = mesh.num_vertices();
-  std::vector<int> index(nv, -1);
-  int n = 0;
-  for (int v = 0; v < nv; ++v)
-    if (!atlas.is_node_vertex(v)) index[v] = n++;
-  if (n == 0) return;
+  int regular = 0;
+  for (int v = 0; v < nv; ++v) regular += !atlas.is_node_vertex(v);
+  if (regular == 0) return;
+  // Rows and columns 2v, 2v+1 for every vertex. A node's coordinates are known
+  // (its corners) and go to the right-hand side; its own rows are the identity
+  // and its columns hold explicit zeros, so that the pattern is the mesh's
+  // whatever the node positions: node moves keep the symbolic analysis.
+  const int n = nv;
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(static_cast<std::size_t>(n) * 30);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
   for (int v = 0; v < nv; ++v) {
-    const int r = index[v];
-    if (r < 0) continue;
-    triplets.emplace_back(2 * r, 2 * r, 1.0);
-    triplets.emplace_back(2 * r + 1, 2 * r + 1, 1.0);
+    triplets.emplace_back(2 * v, 2 * v, 1.0);
+    triplets.emplace_back(2 * v + 1, 2 * v + 1, 1.0);
+    const bool node = atlas.is_node_vertex(v);
     for (int h : mesh.outgoing_halfedges(v)) {
       const int j = mesh.head(h);
-      const double w = weights.weight[h];
-      if (index[j] < 0) {
-        rhs.segment<2>(2 * r) += w * atlas.node_point(h);
-        continue;
+      Eigen::Matrix2d block = Eigen::Matrix2d::Zero();
+      if (!node) {
+        const double w = weights.weight[h];
+        if (atlas.is_node_vertex(j)) {
+          rhs.segment<2>(2 * v) += w * atlas.node_point(h);
+        } else {
+          const Transition T = atlas.transition(h);
+          block = -w * rotation_block(T.rotation);
+          rhs.segment<2>(2 * v) += w * T.translation;
+        }
       }
-      const Transition T = atlas.transition(h);
-      const Eigen::Matrix2d R = rotation_block(T.rotation);
-      // All four entries, zeros included, so that the pattern does not depend on the rotations.
+      // All four entries, zeros included, so that the pattern does not depend on the rotations either.
       for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b) triplets.emplace_back(2 * r + a, 2 * index[j] + b, -w * R(a, b));
-      rhs.segment<2>(2 * r) += w * T.translation;
+        for (int b = 0; b < 2; ++b) triplets.emplace_back(2 * v + a, 2 * j + b, block(a, b));
     }
   }
   Eigen::SparseMatrix<double> A(2 * n, 2 * n);
@@ -140,7 +145,7 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
     s.symbolic = nullptr;
     const SuiteSparse_long status =
         umfpack_dl_symbolic(2 * n, 2 * n, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
-    if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * n));
+    if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * regular));
     s.Ap.swap(Ap);
     s.Ai.swap(Ai);
   }
@@ -149,15 +154,15 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
       umfpack_dl_numeric(s.Ap.data(), s.Ai.data(), A.valuePtr(), s.symbolic, &numeric, control, info);
   if (status != UMFPACK_OK) {
     if (numeric) umfpack_dl_free_numeric(&numeric);
-    throw NumericalError(umfpack_failure("factorization", status, 2 * n));
+    throw NumericalError(umfpack_failure("factorization", status, 2 * regular));
   }
   Eigen::VectorXd x(2 * n);
   const SuiteSparse_long solved = umfpack_dl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), A.valuePtr(), x.data(), rhs.data(),
                                                    numeric, control, info);
   umfpack_dl_free_numeric(&numeric);
-  if (solved != UMFPACK_OK || !x.allFinite()) throw NumericalError(umfpack_failure("solve", solved, 2 * n));
+  if (solved != UMFPACK_OK || !x.allFinite()) throw NumericalError(umfpack_failure("solve", solved, 2 * regular));
   for (int v = 0; v < nv; ++v)
-    if (index[v] >= 0) atlas.set_uv(v, x.segment<2>(2 * index[v]));
+    if (!atlas.is_node_vertex(v)) atlas.set_uv(v, x.segment<2>(2 * v));
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -21,8 +21,9 @@ struct EdgeWeights {
 EdgeWeights harmonic_weights(const mesh::TriMesh& mesh);
 
 // Solves Eq. 7 for the coordinates of every regular vertex in its own chart
-// with UMFPACK (the system is not symmetric). The symbolic analysis is kept
-// and reused while the sparsity pattern (the set of regular vertices) holds.
+// with UMFPACK (the system is not symmetric). Node vertices keep decoupled
+// identity rows, so the sparsity pattern is the mesh's for every complex on
+// it: the symbolic analysis is done once and reused by every later solve.
 class ParamSolver {
  public:
   ParamSolver();
