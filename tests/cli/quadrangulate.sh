@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The driver: --target-faces lands within ±15 % of the target, the result is
 # a valid quad mesh, the kept work folder's commands.sh re-runs the stages to
-# the same bytes, and pipeline.json records every stage.
+# the same bytes, pipeline.json records every stage and the verdict, and
+# --require-valid writes only valid results.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -21,6 +22,25 @@ done
 # The last line says the result is valid; a driver that is not told --quiet says so.
 ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
 tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"
+# The bundled mesh: the output is the least defective candidate, pipeline.json
+# says whether it is valid, and --require-valid writes it exactly when it is.
+ssq-quadrangulate -q "$SSQ_SOURCE/tests/data/spot.obj" -o spot.quads.obj --keep spotwork 2>spot.err ||
+  fail "ssq-quadrangulate on spot failed: $(tail -1 spot.err)"
+[ -s spot.quads.obj ] || fail "no output for spot"
+valid=$(jq -r .valid spotwork/pipeline.json)
+if [ "$valid" = false ]; then
+  grep -q "spot.quads.obj: the quad mesh is not valid" spot.err || fail "no warning for a result that is not valid"
+fi
+status=0
+ssq-quadrangulate -q "$SSQ_SOURCE/tests/data/spot.obj" -o strict.obj --require-valid 2>strict.err || status=$?
+if [ "$valid" = true ]; then
+  [ $status -eq 0 ] && cmp -s spot.quads.obj strict.obj || fail "--require-valid changed a valid result"
+else
+  [ $status -eq 1 ] || fail "--require-valid exited $status on a result that is not valid"
+  [ ! -e strict.obj ] || fail "--require-valid wrote a result that is not valid"
+  grep -q "gave a valid quad mesh" strict.err || fail "--require-valid: $(tail -1 strict.err)"
+fi
+echo "spot: valid $valid, --require-valid exit $status"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

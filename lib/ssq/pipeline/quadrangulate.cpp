@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <optional>
+#include <tuple>
 #include <sstream>
 
 #include "ssq/io/file.h"
@@ -19,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Candidates of the ranking whose full relaxation is tried before giving up.
+// Relaxed candidates of the ranking tried, best first, before settling for the least defective.
 constexpr std::size_t kRelaxationAttempts = 8;
 
 std::string shell_quote(const std::string& s) {
@@ -46,7 +48,7 @@ class Runner {
     const int status = attempt(label, tool, args);
     if (status != 0)
       throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(status) +
-                            "); work files in " + folder_,
+                            ")" + where(),
                         status);
   }
 
@@ -69,7 +71,15 @@ class Runner {
     return result.exit_status;
   }
 
+  // Copies `from` to `to` atomically; the script gets the same cp.
+  void copy(const std::string& from, const std::string& to) {
+    io::write_file_atomically(to, io::read_file(from));
+    script_ += "cp " + shell_quote(from) + " " + shell_quote(to) + "\n";
+  }
+
   std::string file(const std::string& name) const { return folder_ + "/" + name; }
+  // For error messages: where the work files are, if they are kept.
+  std::string where() const { return options_.keep_folder.empty() ? "" : "; work files in " + folder_; }
   const std::string& script() const { return script_; }
 
  private:
@@ -169,40 +179,84 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   const io::Json selection = io::read_document(run.file("select.json"), "select");
   report.choice = selection["winner"];
 
-  // The winner's relaxation may still fail (merged paths left, a fold): then
-  // the next relaxed candidates of the ranking, rebuilt as ssq-select built them.
+  // The winner's relaxation may still leave defects (merged paths, a fold):
+  // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
+  // it, is relaxed (best effort), remeshed into the work folder and measured;
+  // the first valid quad mesh wins, else the one failing fewest checks, from a
+  // bijective parameterization if any, with the fewest flipped faces and
+  // inverted corners (the earlier candidate on a tie).
   const io::Json& ranking = selection["ranking"];
-  std::string complex_file = run.file("complex.json");
-  std::size_t next = 1;  // ranking[0] is the winner
-  for (std::size_t tried = 1;; ++tried) {
-    const int status =
-        run.attempt("relax and parameterize", "ssq-relax", {input, complex_file, "-o", run.file("param.json")});
-    if (status == 0) break;
-    while (next < ranking.size() && !ranking[next]["relaxed"].get<bool>()) ++next;
-    if (status != 1 || next >= ranking.size() || next > kRelaxationAttempts)
-      throw StageFailed("stage 'relax and parameterize' failed (ssq-relax exited with status " + std::to_string(status) +
-                            ") for " + std::to_string(tried) + " candidates; work files in " + folder,
-                        status);
-    const io::Json& candidate = ranking[next];
-    const std::string vector = std::to_string(candidate["vector"].get<int>());
-    complex_file = run.file("complex." + vector + ".json");
-    run.stage("complex of candidate " + std::to_string(next + 1) + " (vector " + vector + ")", "ssq-msc",
-              {input, eigs, "--vector", vector, "-o", complex_file});
-    if (candidate["kind"].get<std::string>() == "dual") {
-      const std::string primal = complex_file;
-      complex_file = run.file("dual." + vector + ".json");
-      run.stage("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file});
+  const std::string extension = fs::path(options.output).extension().string();
+  struct Result {
+    std::string param, quads, quality_file;
+    io::Json candidate, quality;
+    std::size_t failed_checks = 0;  // 0: valid
+    bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
+    long defects = 0;                // flipped faces + inverted corners
+    bool better_than(const Result& other) const {
+      return std::make_tuple(failed_checks, !bijective, defects) <
+             std::make_tuple(other.failed_checks, !other.bijective, other.defects);
     }
-    report.choice = candidate;
-    ++next;
+  };
+  std::optional<Result> best;
+  std::string last_failure;
+  std::size_t tried = 0;
+  for (std::size_t r = 0; r < ranking.size() && tried < kRelaxationAttempts; ++r) {
+    const io::Json& candidate = ranking[r];
+    if (!candidate["relaxed"].get<bool>()) continue;
+    ++tried;
+    const std::string tag = std::to_string(tried);
+    std::string complex_file = run.file("complex.json");
+    if (r > 0) {  // ranking[0] is the winner ssq-select wrote
+      const std::string vector = std::to_string(candidate["vector"].get<int>());
+      complex_file = run.file("complex." + vector + ".json");
+      run.stage("complex of candidate " + std::to_string(r + 1) + " (vector " + vector + ")", "ssq-msc",
+                {input, eigs, "--vector", vector, "-o", complex_file});
+      if (candidate["kind"].get<std::string>() == "dual") {
+        const std::string primal = complex_file;
+        complex_file = run.file("dual." + vector + ".json");
+        run.stage("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file});
+      }
+    }
+    Result attempt{run.file("param." + tag + ".json"), run.file("quads." + tag + extension),
+                   run.file("quality." + tag + ".json"), candidate, {}};
+    const std::string& param = attempt.param;
+    const int status = run.attempt("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
+                                   {input, complex_file, "--best-effort", "-o", param});
+    if (status != 0) {
+      if (status != 1) throw StageFailed("stage 'relax and parameterize' failed (ssq-relax exited with status " +
+                                             std::to_string(status) + ")" + run.where(),
+                                         status);
+      last_failure = "ssq-relax exited with status 1 on candidate " + std::to_string(r + 1);
+      continue;
+    }
+    {
+      const io::Json relaxed = io::read_document(param, "param");
+      attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
+                          relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
+    }
+    run.stage("remesh", "ssq-remesh",
+              {input, param, "--target-faces", std::to_string(report.target_faces), "-o", attempt.quads});
+    run.stage("quality", "ssq-quality",
+              {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads", std::to_string(options.threads)});
+    attempt.quality = io::read_document(attempt.quality_file, "quality");
+    attempt.failed_checks = attempt.quality["failures"].size();
+    attempt.defects = attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
+    if (!best || attempt.better_than(*best)) best = attempt;
+    if (attempt.failed_checks == 0) break;
   }
-  run.stage("remesh", "ssq-remesh",
-            {input, run.file("param.json"), "--target-faces", std::to_string(report.target_faces), "-o", options.output});
-  run.stage("quality", "ssq-quality",
-            {input, options.output, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
-  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
-  report.valid = quality["valid"].get<bool>();
-  report.failures = quality["failures"].get<std::vector<std::string>>();
+  if (!best)
+    throw StageFailed("no candidate could be relaxed (" + last_failure + ")" + run.where(), 1);
+  report.choice = best->candidate;
+  report.valid = best->quality["valid"].get<bool>();
+  report.failures = best->quality["failures"].get<std::vector<std::string>>();
+  if (options.require_valid && !report.valid)
+    throw StageFailed("none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: " +
+                          report.failures.front() + "); nothing written" + run.where(),
+                      1);
+  run.copy(best->quads, fs::absolute(options.output).string());
+  run.copy(best->param, run.file("param.json"));
+  run.copy(best->quality_file, run.file("quality.json"));
 
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
