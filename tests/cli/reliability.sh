@@ -19,18 +19,29 @@ for signal in INT TERM; do
 done
 
 # The driver killed in the middle of a stage takes that stage with it and
-# leaves no output.
+# leaves no output. expect_killed PID FOLDER OUTPUT: SIGTERM to driver PID,
+# which must die by it, leaving no stage of its work FOLDER running and no OUTPUT.
+expect_killed() {
+  kill -s TERM "$1"
+  local status=0
+  wait "$1" || status=$?
+  [ "$status" -gt 128 ] || fail "ssq-quadrangulate killed by SIGTERM exited $status"
+  sleep 0.5
+  ! pgrep -f "$2" >/dev/null || fail "a stage of the killed driver is still running: $(pgrep -af "$2")"
+  [ ! -e "$3" ] || fail "output left by the killed driver"
+  no_leftovers
+}
 ssq-quadrangulate big.obj -o big.quads.obj --keep "$WORK/killed" -q 2>/dev/null &
 pid=$!
 sleep 2
-kill -s TERM "$pid"
-status=0
-wait "$pid" || status=$?
-[ "$status" -gt 128 ] || fail "ssq-quadrangulate killed by SIGTERM exited $status"
-sleep 0.5
-! pgrep -f "$WORK/killed" >/dev/null || fail "a stage of the killed driver is still running: $(pgrep -af "$WORK/killed")"
-[ ! -e big.quads.obj ] || fail "output left by the killed driver"
-no_leftovers
+expect_killed "$pid" "$WORK/killed" big.quads.obj
+# The same while two candidates relax at once (--threads 2): both go.
+make_ellipsoid e5.obj 5
+ssq-quadrangulate e5.obj -o e5.quads.obj --keep "$WORK/killed2" --threads 2 -q 2>/dev/null &
+pid=$!
+for _ in $(seq 1200); do pgrep -f "$WORK/killed2/param\." >/dev/null && break; sleep 0.05; done
+pgrep -f "$WORK/killed2/param\." >/dev/null || fail "the driver on e5.obj never reached the relaxation"
+expect_killed "$pid" "$WORK/killed2" e5.quads.obj
 
 # Determinism: byte-identical outputs run after run (same file names, since
 # documents record their inputs' names, in two folders).

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <signal.h>
 #include <cstdio>
@@ -39,10 +40,16 @@ void unregister_pending(int slot) {
   if (slot >= 0) g_pending_used[slot] = 0;
 }
 
-volatile std::sig_atomic_t g_child = 0;  // a running child process to pass the signal on to
+// Running child processes to pass the signal on to (0: free slot); lock-free
+// atomics, so that the handler may read them.
+constexpr int kMaxChildren = 16;
+std::atomic<int> g_children[kMaxChildren];
 
 extern "C" void remove_pending_and_reraise(int sig) {
-  if (g_child > 0) kill(static_cast<pid_t>(g_child), sig);
+  for (auto& child : g_children) {
+    const int pid = child.load();
+    if (pid > 0) kill(static_cast<pid_t>(pid), sig);
+  }
   for (int i = 0; i < kMaxPending; ++i)
     if (g_pending_used[i]) unlink(g_pending[i]);
   std::signal(sig, SIG_DFL);
@@ -155,7 +162,17 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
   out.commit();
 }
 
-void forward_signals_to(int pid) { g_child = pid; }
+int forward_signals_to(int pid) {
+  for (int slot = 0; slot < kMaxChildren; ++slot) {
+    int expected = 0;
+    if (g_children[slot].compare_exchange_strong(expected, pid)) return slot;
+  }
+  return -1;  // more children than slots: this one is not signalled
+}
+
+void stop_forwarding_signals(int slot) {
+  if (slot >= 0) g_children[slot].store(0);
+}
 
 void install_cleanup_signal_handlers() {
   std::signal(SIGINT, remove_pending_and_reraise);

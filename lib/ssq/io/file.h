@@ -44,8 +44,10 @@ void write_file_atomically(const std::string& path, const std::string& bytes);
 
 // Installs SIGINT/SIGTERM handlers that remove temporary files being written.
 void install_cleanup_signal_handlers();
-// While pid > 0, SIGINT and SIGTERM are passed on to that child process (a
-// driver's stage) before the cleanup; 0 stops it.
-void forward_signals_to(int pid);
+// SIGINT and SIGTERM are passed on to child process pid (a driver's stage)
+// before the cleanup, until stop_forwarding_signals(slot) with the slot this
+// returns; several children may be registered at once (thread-safe).
+int forward_signals_to(int pid);
+void stop_forwarding_signals(int slot);
 
 }  // namespace ssq::io

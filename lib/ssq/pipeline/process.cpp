@@ -35,16 +35,16 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   if (error != 0) throw IoError(argv[0] + ": cannot run: " + std::strerror(error));
 
   // A driver killed by SIGINT or SIGTERM takes its running stage with it.
-  io::forward_signals_to(pid);
+  const int signal_slot = io::forward_signals_to(pid);
   int status = 0;
   struct rusage usage {};
   while (wait4(pid, &status, 0, &usage) < 0) {
     if (errno != EINTR) {
-      io::forward_signals_to(0);
+      io::stop_forwarding_signals(signal_slot);
       throw IoError(argv[0] + ": wait failed: " + std::strerror(errno));
     }
   }
-  io::forward_signals_to(0);
+  io::stop_forwarding_signals(signal_slot);
   ProcessResult result;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.peak_memory_kb = usage.ru_maxrss;

@@ -3,13 +3,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <optional>
-#include <tuple>
 #include <sstream>
+#include <thread>
+#include <tuple>
 
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
@@ -38,37 +42,57 @@ std::string to_text(double x) {
   return s.str();
 }
 
+// One run of a stage: what the report and the script record of it.
+struct StageRun {
+  StageRecord record;
+  std::string script_line;
+  std::string tool;
+  int status = 0;
+};
+
 class Runner {
  public:
   Runner(const QuadrangulateOptions& options, QuadrangulateReport& report, const std::string& folder)
       : options_(options), report_(report), folder_(folder) {}
 
-  // Runs tool `name` with `args` in the work folder; a failure stops the pipeline.
+  // Runs tool `name` with `args` in the work folder and records it; a failure stops the pipeline.
   void stage(const std::string& label, const std::string& tool, const std::vector<std::string>& args) {
-    const int status = attempt(label, tool, args);
-    if (status != 0)
-      throw StageFailed("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(status) +
-                            ")" + where(),
-                        status);
+    const StageRun run = execute(label, tool, args);
+    record(run);
+    require_success(run);
   }
 
-  // The same, but a failure is returned for the caller to recover from; the
-  // script keeps the failed command as a comment, so that it re-runs as it went.
-  int attempt(const std::string& label, const std::string& tool, const std::vector<std::string>& args) {
+  // Runs a stage without recording it (several may run at once, from
+  // different threads); record() them afterwards in pipeline order.
+  StageRun execute(const std::string& label, const std::string& tool, const std::vector<std::string>& args) const {
     std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
     argv.insert(argv.end(), args.begin(), args.end());
     if (options_.quiet) argv.push_back("--quiet");
-    log::info("[" + std::to_string(report_.stages.size() + 1) + "] " + label);
-    std::string line;
-    for (const auto& a : argv) line += (line.empty() ? "" : " ") + shell_quote(a);
+    log::info("[" + std::to_string(++started_) + "] " + label);
+    StageRun run;
+    run.tool = tool;
+    for (const auto& a : argv) run.script_line += (run.script_line.empty() ? "" : " ") + shell_quote(a);
     const ProcessResult result = run_process(argv);
-    report_.stages.push_back({label, argv, result.wall_seconds, result.peak_memory_kb});
-    if (result.exit_status != 0) {
-      line = "# failed (status " + std::to_string(result.exit_status) + "): " + line;
-      log::info("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(result.exit_status) + ")");
+    run.record = {label, argv, result.wall_seconds, result.peak_memory_kb};
+    run.status = result.exit_status;
+    if (run.status != 0) {
+      // The script keeps a failed command as a comment, so that it re-runs as it went.
+      run.script_line = "# failed (status " + std::to_string(run.status) + "): " + run.script_line;
+      log::info("stage '" + label + "' failed (" + tool + " exited with status " + std::to_string(run.status) + ")");
     }
-    script_ += line + "\n";
-    return result.exit_status;
+    return run;
+  }
+
+  void record(const StageRun& run) {
+    report_.stages.push_back(run.record);
+    script_ += run.script_line + "\n";
+  }
+
+  void require_success(const StageRun& run) const {
+    if (run.status != 0)
+      throw StageFailed("stage '" + run.record.name + "' failed (" + run.tool + " exited with status " +
+                            std::to_string(run.status) + ")" + where(),
+                        run.status);
   }
 
   // Copies `from` to `to` atomically; the script gets the same cp.
@@ -86,8 +110,85 @@ class Runner {
   const QuadrangulateOptions& options_;
   QuadrangulateReport& report_;
   std::string folder_;
+  mutable std::atomic<int> started_{0};
   std::string script_ = "#!/bin/sh\n# The stages ssq-quadrangulate ran, in order; each can be re-run on its own.\nset -e\n";
 };
+
+// A candidate's quad mesh and how good it is.
+struct Attempt {
+  std::string param, quads, quality_file;
+  io::Json candidate, quality;
+  std::size_t failed_checks = 0;  // 0: valid
+  bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
+  long defects = 0;                // flipped faces + inverted corners
+  bool better_than(const Attempt& other) const {
+    return std::make_tuple(failed_checks, !bijective, defects) <
+           std::make_tuple(other.failed_checks, !other.bijective, other.defects);
+  }
+};
+
+// Everything one candidate ran, to be recorded in order once its batch is done.
+struct CandidateRun {
+  std::vector<StageRun> stages;
+  std::optional<Attempt> attempt;  // none: its relaxation failed (status 1) or a stage failed
+  std::exception_ptr error;        // a stage failure or bad document, rethrown in order
+};
+
+struct CandidateContext {
+  std::string input, eigs, extension;
+  int target_faces = 0, threads = 0;
+};
+
+// Rebuilds ranking[r]'s complex as ssq-select built it (ranking[0] is the
+// winner it wrote), relaxes it (best effort), remeshes and measures it; the
+// files carry the number `tag`.
+CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& context, const io::Json& candidate,
+                                std::size_t r, int tag) {
+  CandidateRun out;
+  auto step = [&](const std::string& label, const std::string& tool, const std::vector<std::string>& args) {
+    out.stages.push_back(run.execute(label, tool, args));
+    return out.stages.back();
+  };
+  try {
+    const std::string& input = context.input;
+    std::string complex_file = run.file("complex.json");
+    if (r > 0) {
+      const std::string vector = std::to_string(candidate["vector"].get<int>());
+      complex_file = run.file("complex." + vector + ".json");
+      run.require_success(step("complex of candidate " + std::to_string(r + 1) + " (vector " + vector + ")", "ssq-msc",
+                               {input, context.eigs, "--vector", vector, "-o", complex_file}));
+      if (candidate["kind"].get<std::string>() == "dual") {
+        const std::string primal = complex_file;
+        complex_file = run.file("dual." + vector + ".json");
+        run.require_success(step("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file}));
+      }
+    }
+    const std::string number = std::to_string(tag);
+    Attempt attempt{run.file("param." + number + ".json"), run.file("quads." + number + context.extension),
+                    run.file("quality." + number + ".json"), candidate, {}};
+    const StageRun relax = step("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
+                                {input, complex_file, "--best-effort", "-o", attempt.param});
+    if (relax.status == 1) return out;  // numerical trouble with this complex: try the others
+    run.require_success(relax);
+    const io::Json relaxed = io::read_document(attempt.param, "param");
+    attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
+                        relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
+    run.require_success(step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
+                             {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "-o",
+                              attempt.quads}));
+    run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",
+                             {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
+                              std::to_string(context.threads)}));
+    attempt.quality = io::read_document(attempt.quality_file, "quality");
+    attempt.failed_checks = attempt.quality["failures"].size();
+    attempt.defects =
+        attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
+    out.attempt = attempt;
+  } catch (...) {
+    out.error = std::current_exception();
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -184,69 +285,41 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   // it, is relaxed (best effort), remeshed into the work folder and measured;
   // the first valid quad mesh wins, else the one failing fewest checks, from a
   // bijective parameterization if any, with the fewest flipped faces and
-  // inverted corners (the earlier candidate on a tie).
+  // inverted corners (the earlier candidate on a tie). Candidates run a batch
+  // of --threads at a time; the choice is made in ranking order, so it does
+  // not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
-  const std::string extension = fs::path(options.output).extension().string();
-  struct Result {
-    std::string param, quads, quality_file;
-    io::Json candidate, quality;
-    std::size_t failed_checks = 0;  // 0: valid
-    bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
-    long defects = 0;                // flipped faces + inverted corners
-    bool better_than(const Result& other) const {
-      return std::make_tuple(failed_checks, !bijective, defects) <
-             std::make_tuple(other.failed_checks, !other.bijective, other.defects);
-    }
-  };
-  std::optional<Result> best;
-  std::string last_failure;
+  std::vector<std::size_t> relaxed;
+  for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
+    if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
+  const CandidateContext context{input, eigs, fs::path(options.output).extension().string(), report.target_faces,
+                                 options.threads};
+  const std::size_t batch = std::max<std::size_t>(
+      1, options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<Attempt> best;
   std::size_t tried = 0;
-  for (std::size_t r = 0; r < ranking.size() && tried < kRelaxationAttempts; ++r) {
-    const io::Json& candidate = ranking[r];
-    if (!candidate["relaxed"].get<bool>()) continue;
-    ++tried;
-    const std::string tag = std::to_string(tried);
-    std::string complex_file = run.file("complex.json");
-    if (r > 0) {  // ranking[0] is the winner ssq-select wrote
-      const std::string vector = std::to_string(candidate["vector"].get<int>());
-      complex_file = run.file("complex." + vector + ".json");
-      run.stage("complex of candidate " + std::to_string(r + 1) + " (vector " + vector + ")", "ssq-msc",
-                {input, eigs, "--vector", vector, "-o", complex_file});
-      if (candidate["kind"].get<std::string>() == "dual") {
-        const std::string primal = complex_file;
-        complex_file = run.file("dual." + vector + ".json");
-        run.stage("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file});
-      }
+  for (std::size_t first = 0; first < relaxed.size() && !(best && best->failed_checks == 0); first += batch) {
+    const std::size_t count = std::min(batch, relaxed.size() - first);
+    std::vector<CandidateRun> runs(count);
+    std::vector<std::thread> workers;
+    for (std::size_t i = 0; i < count; ++i)
+      workers.emplace_back([&, i] {
+        const std::size_t r = relaxed[first + i];
+        runs[i] = evaluate_candidate(run, context, ranking[r], r, static_cast<int>(first + i + 1));
+      });
+    for (auto& w : workers) w.join();
+    for (const CandidateRun& c : runs) {
+      for (const StageRun& stage : c.stages) run.record(stage);
+      if (best && best->failed_checks == 0) continue;  // later ones of the batch ran, but the choice is made
+      if (c.error) std::rethrow_exception(c.error);
+      ++tried;
+      if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;
     }
-    Result attempt{run.file("param." + tag + ".json"), run.file("quads." + tag + extension),
-                   run.file("quality." + tag + ".json"), candidate, {}};
-    const std::string& param = attempt.param;
-    const int status = run.attempt("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
-                                   {input, complex_file, "--best-effort", "-o", param});
-    if (status != 0) {
-      if (status != 1) throw StageFailed("stage 'relax and parameterize' failed (ssq-relax exited with status " +
-                                             std::to_string(status) + ")" + run.where(),
-                                         status);
-      last_failure = "ssq-relax exited with status 1 on candidate " + std::to_string(r + 1);
-      continue;
-    }
-    {
-      const io::Json relaxed = io::read_document(param, "param");
-      attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
-                          relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
-    }
-    run.stage("remesh", "ssq-remesh",
-              {input, param, "--target-faces", std::to_string(report.target_faces), "-o", attempt.quads});
-    run.stage("quality", "ssq-quality",
-              {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads", std::to_string(options.threads)});
-    attempt.quality = io::read_document(attempt.quality_file, "quality");
-    attempt.failed_checks = attempt.quality["failures"].size();
-    attempt.defects = attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
-    if (!best || attempt.better_than(*best)) best = attempt;
-    if (attempt.failed_checks == 0) break;
   }
   if (!best)
-    throw StageFailed("no candidate could be relaxed (" + last_failure + ")" + run.where(), 1);
+    throw StageFailed("no candidate could be relaxed (ssq-relax exited with status 1 on each of " +
+                          std::to_string(tried) + ")" + run.where(),
+                      1);
   report.choice = best->candidate;
   report.valid = best->quality["valid"].get<bool>();
   report.failures = best->quality["failures"].get<std::vector<std::string>>();
