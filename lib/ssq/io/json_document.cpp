@@ -1,6 +1,7 @@
 #include "ssq/io/json_document.h"
 
 #include <map>
+#include <mutex>
 
 #include "ssq/io/embedded_schemas.h"
 #include "ssq/io/file.h"
@@ -10,8 +11,11 @@
 namespace ssq::io {
 namespace {
 
+// Parsed once; documents may be read from several threads (the driver's candidates).
 const Json& schema_for(const std::string& kind, int version, const std::string& source) {
-  static std::map<std::string, Json> parsed;
+  static std::mutex guard;
+  static std::map<std::string, Json> parsed;  // references to its entries stay valid
+  const std::lock_guard<std::mutex> lock(guard);
   const std::string name = "ssq-" + kind + ".v" + std::to_string(version) + ".schema.json";
   auto it = parsed.find(name);
   if (it != parsed.end()) return it->second;
