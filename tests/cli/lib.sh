@@ -32,9 +32,9 @@ need_shared() {
   [ -d "${SSQ_SHARED:-}/meshes" ] || { echo "skipped: no shared meshes"; exit 77; }
 }
 
-# make_ellipsoid FILE [SUBDIVISIONS] : an icosphere (4 subdivisions: 2562
-# vertices) scaled to axes 1, 0.9, 0.8, so that no Laplacian eigenvalue is repeated.
+# make_ellipsoid FILE : an icosphere (2562 vertices) scaled to axes 1, 0.9, 0.8,
+# so that no Laplacian eigenvalue is repeated.
 make_ellipsoid() {
-  ssq-generate -q sphere --subdivisions "${2:-4}" -o "$WORK/round.obj"
+  ssq-generate -q sphere --subdivisions 4 -o "$WORK/round.obj"
   awk '/^v / { printf "v %.17g %.17g %.17g\n", $2, 0.9 * $3, 0.8 * $4; next } { print }' "$WORK/round.obj" >"$1"
 }

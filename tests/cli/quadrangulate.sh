@@ -22,9 +22,11 @@ done
 # The last line says the result is valid; a driver that is not told --quiet says so.
 ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
 tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"
-# The bundled mesh: the output is the least defective candidate, pipeline.json
-# says whether it is valid, and --require-valid writes it exactly when it is.
-ssq-quadrangulate -q "$SSQ_SOURCE/tests/data/spot.obj" -o spot.quads.obj --keep spotwork 2>spot.err ||
+# The bundled mesh, simplified to 800 vertices to keep the sanitizer run short:
+# the output is the least defective candidate, pipeline.json says whether it
+# is valid, and --require-valid writes it exactly when it is.
+ssq-simplify -q "$SSQ_SOURCE/tests/data/spot.obj" -n 800 -o spot.obj
+ssq-quadrangulate -q spot.obj -o spot.quads.obj --keep spotwork 2>spot.err ||
   fail "ssq-quadrangulate on spot failed: $(tail -1 spot.err)"
 [ -s spot.quads.obj ] || fail "no output for spot"
 valid=$(jq -r .valid spotwork/pipeline.json)
@@ -32,7 +34,7 @@ if [ "$valid" = false ]; then
   grep -q "spot.quads.obj: the quad mesh is not valid" spot.err || fail "no warning for a result that is not valid"
 fi
 status=0
-ssq-quadrangulate -q "$SSQ_SOURCE/tests/data/spot.obj" -o strict.obj --require-valid 2>strict.err || status=$?
+ssq-quadrangulate -q spot.obj -o strict.obj --require-valid 2>strict.err || status=$?
 if [ "$valid" = true ]; then
   [ $status -eq 0 ] && cmp -s spot.quads.obj strict.obj || fail "--require-valid changed a valid result"
 else

@@ -36,12 +36,12 @@ pid=$!
 sleep 2
 expect_killed "$pid" "$WORK/killed" big.quads.obj
 # The same while two candidates relax at once (--threads 2): both go.
-make_ellipsoid e5.obj 5
-ssq-quadrangulate e5.obj -o e5.quads.obj --keep "$WORK/killed2" --threads 2 -q 2>/dev/null &
+make_ellipsoid e4.obj
+ssq-quadrangulate e4.obj -o e4.quads.obj --keep "$WORK/killed2" --threads 2 -q 2>/dev/null &
 pid=$!
 for _ in $(seq 1200); do pgrep -f "$WORK/killed2/param\." >/dev/null && break; sleep 0.05; done
-pgrep -f "$WORK/killed2/param\." >/dev/null || fail "the driver on e5.obj never reached the relaxation"
-expect_killed "$pid" "$WORK/killed2" e5.quads.obj
+pgrep -f "$WORK/killed2/param\." >/dev/null || fail "the driver on e4.obj never reached the relaxation"
+expect_killed "$pid" "$WORK/killed2" e4.quads.obj
 
 # Determinism: byte-identical outputs run after run (same file names, since
 # documents record their inputs' names, in two folders).
