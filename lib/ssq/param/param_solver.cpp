@@ -104,10 +104,9 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   // (its corners) and go to the right-hand side; its own rows are the identity
   // and its columns hold explicit zeros, so that the pattern is the mesh's
   // whatever the node positions: node moves keep the symbolic analysis.
-  const int n = nv;
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(n) * 30);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n);
+  triplets.reserve(static_cast<std::size_t>(nv) * 30);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * nv);
   for (int v = 0; v < nv; ++v) {
     triplets.emplace_back(2 * v, 2 * v, 1.0);
     triplets.emplace_back(2 * v + 1, 2 * v + 1, 1.0);
@@ -130,10 +129,10 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
         for (int b = 0; b < 2; ++b) triplets.emplace_back(2 * v + a, 2 * j + b, block(a, b));
     }
   }
-  Eigen::SparseMatrix<double> A(2 * n, 2 * n);
+  Eigen::SparseMatrix<double> A(2 * nv, 2 * nv);
   A.setFromTriplets(triplets.begin(), triplets.end());
   A.makeCompressed();
-  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + 2 * n + 1);
+  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + 2 * nv + 1);
   std::vector<SuiteSparse_long> Ai(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   State& s = *state_;
   const std::lock_guard<std::mutex> lock(g_umfpack);
@@ -144,7 +143,7 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
     if (s.symbolic) umfpack_dl_free_symbolic(&s.symbolic);
     s.symbolic = nullptr;
     const SuiteSparse_long status =
-        umfpack_dl_symbolic(2 * n, 2 * n, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
+        umfpack_dl_symbolic(2 * nv, 2 * nv, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
     if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * regular));
     s.Ap.swap(Ap);
     s.Ai.swap(Ai);
@@ -156,7 +155,7 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
     if (numeric) umfpack_dl_free_numeric(&numeric);
     throw NumericalError(umfpack_failure("factorization", status, 2 * regular));
   }
-  Eigen::VectorXd x(2 * n);
+  Eigen::VectorXd x(2 * nv);
   const SuiteSparse_long solved = umfpack_dl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), A.valuePtr(), x.data(), rhs.data(),
                                                    numeric, control, info);
   umfpack_dl_free_numeric(&numeric);

@@ -278,7 +278,6 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   select_args.insert(select_args.end(), candidates.begin(), candidates.end());
   run.stage("select the base complex", "ssq-select", select_args);
   const io::Json selection = io::read_document(run.file("select.json"), "select");
-  report.choice = selection["winner"];
 
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built

@@ -1,12 +1,14 @@
 #pragma once
-// Eigenvectors of test meshes for the Morse–Smale tests (generalized problem L e = λ M e).
+// Eigenvectors of test meshes for the Morse–Smale, band and selection tests (generalized problem L e = λ M e).
 #include <Eigen/Core>
 #include <vector>
 
 #include "ssq/complex/complex.h"
 #include "ssq/laplacian/mass.h"
 #include "ssq/laplacian/stiffness.h"
+#include "ssq/mesh/fingerprint.h"
 #include "ssq/mesh/tri_mesh.h"
+#include "ssq/spectral/eigen_file.h"
 #include "ssq/spectral/eigs.h"
 
 namespace ssq::test {
@@ -17,6 +19,23 @@ inline Eigen::MatrixXd low_eigenvectors(const mesh::TriMesh& mesh, int k) {
   spectral::EigsOptions options;
   options.k = k;
   return spectral::solve_eigenpairs(L, &M, options).vectors;
+}
+
+// The same pairs as an eigen file of the mesh (as ssq-eigs writes for the k smallest).
+inline spectral::EigenFile smallest_eigen_file(const mesh::TriMesh& mesh, int k) {
+  const auto L = laplacian::stiffness_matrix(mesh);
+  const Eigen::SparseMatrix<double> M = laplacian::mass_matrix(mesh);
+  spectral::EigsOptions options;
+  options.k = k;
+  const spectral::EigsResult result = spectral::solve_eigenpairs(L, &M, options);
+  spectral::EigenFile file;
+  file.mesh_fingerprint = mesh::fingerprint(mesh);
+  file.problem = "generalized";
+  file.which = "smallest";
+  file.eigenvalues = result.eigenvalues;
+  file.vectors = result.vectors;
+  file.residuals = result.residuals;
+  return file;
 }
 
 inline std::vector<double> column(const Eigen::MatrixXd& vectors, int i) {

@@ -1,37 +1,14 @@
 #include <catch2/catch.hpp>
 
-#include "ssq/laplacian/mass.h"
-#include "ssq/laplacian/stiffness.h"
-#include "ssq/mesh/fingerprint.h"
+#include "morse/morse_fixtures.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/select/band.h"
-#include "ssq/spectral/eigs.h"
 
 using namespace ssq;
 
-namespace {
-
-spectral::EigenFile eigen_file(const mesh::TriMesh& m, int k) {
-  const auto L = laplacian::stiffness_matrix(m);
-  const auto M = laplacian::mass_matrix(m);
-  spectral::EigsOptions options;
-  options.k = k;
-  const auto result = spectral::solve_eigenpairs(L, &M, options);
-  spectral::EigenFile file;
-  file.mesh_fingerprint = mesh::fingerprint(m);
-  file.problem = "generalized";
-  file.which = "smallest";
-  file.eigenvalues = result.eigenvalues;
-  file.vectors = result.vectors;
-  file.residuals = result.residuals;
-  return file;
-}
-
-}  // namespace
-
 TEST_CASE("band rows obey the Euler relation and grow with frequency", "[select]") {
   for (const auto& m : {mesh::make_icosphere(3), mesh::make_genus_surface(2, 4)}) {
-    const auto eigs = eigen_file(m, 31);
+    const auto eigs = test::smallest_eigen_file(m, 31);
     const auto table = select::band_table(m, eigs, "test", 1.0);
     REQUIRE(table.rows.size() == 30);
     for (const auto& row : table.rows) {
@@ -48,7 +25,7 @@ TEST_CASE("band rows obey the Euler relation and grow with frequency", "[select]
 
 TEST_CASE("standard-problem eigenvalues are mass-adjusted by the vertex fraction", "[select]") {
   const auto m = mesh::make_icosphere(2);
-  auto eigs = eigen_file(m, 5);
+  auto eigs = test::smallest_eigen_file(m, 5);
   eigs.problem = "standard";
   const auto table = select::band_table(m, eigs, "test", 0.25);
   for (const auto& row : table.rows) CHECK(row.mass_adjusted_eigenvalue == Approx(0.25 * row.eigenvalue));

@@ -4,9 +4,6 @@
 
 #include "morse/morse_fixtures.h"
 #include "ssq/complex/quasi_dual.h"
-#include "ssq/laplacian/mass.h"
-#include "ssq/laplacian/stiffness.h"
-#include "ssq/mesh/fingerprint.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/morse/morse_smale.h"
 #include "ssq/select/select_complex.h"
@@ -30,17 +27,7 @@ TEST_CASE("complexes with a valence-2 node rank after every other relaxed one", 
   V.col(1) *= 0.9;
   V.col(2) *= 0.8;
   const mesh::TriMesh ellipsoid(V, sphere.F());
-  spectral::EigsOptions eigs_options;
-  eigs_options.k = 16;
-  const Eigen::SparseMatrix<double> M = laplacian::mass_matrix(ellipsoid);
-  const spectral::EigsResult pairs = spectral::solve_eigenpairs(laplacian::stiffness_matrix(ellipsoid), &M, eigs_options);
-  spectral::EigenFile eigs;
-  eigs.mesh_fingerprint = mesh::fingerprint(ellipsoid);
-  eigs.problem = "generalized";
-  eigs.which = "smallest";
-  eigs.eigenvalues = pairs.eigenvalues;
-  eigs.vectors = pairs.vectors;
-  eigs.residuals = pairs.residuals;
+  const spectral::EigenFile eigs = test::smallest_eigen_file(ellipsoid, 16);
 
   select::SelectOptions options;
   for (int i = 4; i < 16; ++i) options.vectors.push_back(i);  // from the second harmonics on: all have saddles
