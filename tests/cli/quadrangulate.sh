@@ -2,7 +2,7 @@
 # The driver: --target-faces lands within ±15 % of the target, the result is
 # a valid quad mesh, the kept work folder's commands.sh re-runs the stages to
 # the same bytes, pipeline.json records every stage and the verdict, and
-# --require-valid writes only valid results.
+# --require-valid writes only valid results; a large target widens the band.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -19,6 +19,14 @@ for target in 600 3000; do
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
+# A target beyond the lowest 80 pairs' reach (~140 patches at d = 8): the band
+# search is repeated with more pairs, so the chosen band offers the patch count
+# the target asks for (within the driver's 15 % shortfall).
+ssq-quadrangulate -q ellipsoid.obj -o fine.obj --target-faces 9000 --candidates 4 --keep finework 2>/dev/null ||
+  fail "ssq-quadrangulate --target-faces 9000 failed"
+jq -e '.choice.patches >= 0.85 * .choice.target_patches' finework/band.json >/dev/null ||
+  fail "the band offers $(jq -c .choice finework/band.json)"
+echo "target 9000: band $(jq -c '[.choice.index, .choice.patches, .choice.target_patches]' finework/band.json)"
 # The last line says the result is valid; a driver that is not told --quiet says so.
 ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
 tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"

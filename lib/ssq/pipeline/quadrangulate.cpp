@@ -27,6 +27,10 @@ namespace fs = std::filesystem;
 
 // Relaxed candidates of the ranking tried, best first, before settling for the least defective.
 constexpr std::size_t kRelaxationAttempts = 8;
+// A band search whose best complex has fewer than this fraction of the target
+// patches is repeated with more pairs, up to kMaxBandPairs.
+constexpr double kBandShortfall = 0.85;
+constexpr int kMaxBandPairs = 501;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
@@ -190,6 +194,43 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
   return out;
 }
 
+// The band table of one search (§3.2, Fig. 4) and how it was computed.
+struct BandSearch {
+  io::Json table;
+  int pairs = 0;
+  bool multiresolution = false;
+};
+
+// The `pairs` lowest eigenpairs of a `coarse_vertices` approximation of the
+// input (of the input itself when it has fewer than twice as many vertices),
+// their complexes' patch counts and the one nearest the target.
+BandSearch band_search(Runner& run, const std::string& input, int n, int target_faces, int density, int coarse_vertices,
+                       int pairs) {
+  BandSearch band;
+  band.multiresolution = n > 2 * coarse_vertices;
+  band.pairs = std::min(pairs, (band.multiresolution ? coarse_vertices : n) - 1);
+  std::string band_mesh = input, band_mass;
+  if (band.multiresolution) {
+    band_mesh = run.file("coarse.obj");
+    band_mass = run.file("coarse.M.mtx");
+    run.stage("simplify to " + std::to_string(coarse_vertices) + " vertices", "ssq-simplify",
+              {input, "-n", std::to_string(coarse_vertices), "-o", band_mesh, "--mass", band_mass});
+    run.stage("coarse Laplacian", "ssq-laplace", {band_mesh, "-o", run.file("coarse.L.mtx")});
+  } else {
+    band_mass = run.file("M.mtx");
+    run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("coarse.L.mtx"), "--mass", band_mass});
+  }
+  run.stage(std::to_string(band.pairs) + " lowest eigenpairs", "ssq-eigs",
+            {run.file("coarse.L.mtx"), "--mass", band_mass, "-k", std::to_string(band.pairs), "-o",
+             run.file("coarse.eigs.json")});
+  run.stage("band table (Fig. 4)", "ssq-band",
+            {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-faces",
+             std::to_string(target_faces), "--density", std::to_string(density), "--csv", run.file("band.csv"),
+             "-o", run.file("band.json")});
+  band.table = io::read_document(run.file("band.json"), "band");
+  return band;
+}
+
 }  // namespace
 
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
@@ -227,30 +268,30 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   } cleanup{folder, !options.keep_folder.empty()};
 
   Runner run(options, report, folder);
-  const bool multiresolution = n > 2 * options.coarse_vertices;
-  const int band_pairs = std::min(options.band_pairs, (multiresolution ? options.coarse_vertices : n) - 1);
-
   // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
-  std::string band_mesh = input, band_mass;
-  if (multiresolution) {
-    band_mesh = run.file("coarse.obj");
-    band_mass = run.file("coarse.M.mtx");
-    run.stage("simplify to " + std::to_string(options.coarse_vertices) + " vertices", "ssq-simplify",
-              {input, "-n", std::to_string(options.coarse_vertices), "-o", band_mesh, "--mass", band_mass});
-    run.stage("coarse Laplacian", "ssq-laplace", {band_mesh, "-o", run.file("coarse.L.mtx")});
-  } else {
-    band_mass = run.file("M.mtx");
-    run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("coarse.L.mtx"), "--mass", band_mass});
+  BandSearch band = band_search(run, input, n, report.target_faces, options.preferred_density,
+                                  options.coarse_vertices, options.band_pairs);
+  // The lowest 80 pairs may not reach the patch count a large target asks for
+  // (a 35k-vertex bunny at d = 8 wants ~330 patches, pair 80 gives ~110): too
+  // low a frequency leaves thin features such as ears without a node, and the
+  // harmonic charts squeeze them away. Patches grow about linearly with the
+  // index (Weyl), so one more search with proportionally more pairs, on an
+  // approximation keeping the pairs-to-vertices ratio of the first one.
+  const int reached = band.table["choice"]["patches"].get<int>();
+  const int wanted = band.table["choice"]["target_patches"].get<int>();
+  if (reached < kBandShortfall * wanted && band.pairs == options.band_pairs && band.pairs < kMaxBandPairs) {
+    const int top = band.table["choice"]["index"].get<int>();
+    const int pairs = std::min(kMaxBandPairs, static_cast<int>(std::ceil(1.2 * top * wanted / std::max(1, reached))) + 1);
+    if (pairs > band.pairs) {
+      const int coarse = std::max(options.coarse_vertices,
+                                  static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
+      band = band_search(run, input, n, report.target_faces, options.preferred_density, coarse, pairs);
+    }
   }
-  run.stage(std::to_string(band_pairs) + " lowest eigenpairs", "ssq-eigs",
-            {run.file("coarse.L.mtx"), "--mass", band_mass, "-k", std::to_string(band_pairs), "-o",
-             run.file("coarse.eigs.json")});
-  run.stage("band table (Fig. 4)", "ssq-band",
-            {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-faces",
-             std::to_string(report.target_faces), "--density", std::to_string(options.preferred_density), "--csv",
-             run.file("band.csv"), "-o", run.file("band.json")});
-  const io::Json band = io::read_document(run.file("band.json"), "band");
-  report.target_patches = band["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
+  const bool multiresolution = band.multiresolution;
+  const int band_pairs = band.pairs;
+  const io::Json& band_table = band.table;
+  report.target_patches = band_table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
 
   // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
   std::string eigs = run.file("coarse.eigs.json");
@@ -260,10 +301,10 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
     run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
               {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k", std::to_string(std::min(options.fine_pairs, n - 1)),
-               "--sigma", to_text(band["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
+               "--sigma", to_text(band_table["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
   } else {
     // The band was computed on this very mesh: the candidates are the rows around the choice.
-    const int chosen = band["choice"]["index"].get<int>();
+    const int chosen = band_table["choice"]["index"].get<int>();
     const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band_pairs - options.fine_pairs));
     std::string list;
     for (int i = first; i < std::min(band_pairs, first + options.fine_pairs); ++i)
