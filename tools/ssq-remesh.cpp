@@ -6,6 +6,7 @@
 #include "ssq/io/mesh_io.h"
 #include "ssq/param/param_document.h"
 #include "ssq/remesh/remesh.h"
+#include "ssq/remesh/smooth_on_surface.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
+  int smooth_sweeps = 10;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -29,6 +31,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "obj", "ply"}))
       ->capture_default_str();
   app->add_flag("--ascii", ascii, "Write PLY as ASCII");
+  app->add_option("--smooth", smooth_sweeps,
+                  "Sweeps of tangential smoothing near inverted corners, on the input surface (0: the §5.3 samples as they are)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   app->add_flag("--patch-ids", patch_ids, "Write each quad's patch (PLY face property label, OBJ groups patch_<id>)");
 
   return cli::run(*app, argc, argv, [&] {
@@ -43,13 +49,19 @@ int main(int argc, char** argv) {
     input.charts = &param.charts;
     input.sides = param.sides;
     input.side_forward = param.side_forward;
-    const remesh::RemeshResult result = remesh::remesh(mesh, input, N);
+    remesh::RemeshResult result = remesh::remesh(mesh, input, N);
     log::info(std::to_string(num_patches) + " patches × " + std::to_string(N) + "×" + std::to_string(N) + " = " +
               std::to_string(result.quads.faces.size()) + " quads, " + std::to_string(result.quads.V.rows()) +
               " vertices" +
               (result.uncovered_samples ? ", " + std::to_string(result.uncovered_samples) +
                                               " samples outside every chart triangle (snapped)"
                                         : ""));
+    if (smooth_sweeps > 0) {
+      const remesh::SmoothingResult s = remesh::smooth_on_surface(mesh, result.quads, smooth_sweeps);
+      if (s.inverted_before > 0)
+        log::info("smoothing near inverted corners: " + std::to_string(s.inverted_before) + " -> " +
+                  std::to_string(s.inverted_after) + " (" + std::to_string(s.moves) + " vertex moves)");
+    }
     io::MeshAttributes attributes;
     if (patch_ids) attributes.face_label = result.face_patch;
     const io::MeshFormat out_format = format == "ply" ? io::MeshFormat::Ply

@@ -7,6 +7,7 @@
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/quality/soup_fingerprint.h"
+#include "ssq/quality/surface_projector.h"
 #include "ssq/quality/surface_samples.h"
 #include "ssq/quality/triangle_bvh.h"
 #include "ssq/util/log.h"
@@ -59,23 +60,6 @@ struct Moments {
 };
 
 Eigen::Vector3d row(const mesh::Vertices& V, int v) { return V.row(v).transpose(); }
-
-// Angle-weighted vertex normals (Thürmer and Wüthrich 1998), unit length.
-std::vector<Eigen::Vector3d> vertex_normals(const mesh::TriMesh& mesh) {
-  std::vector<Eigen::Vector3d> normals(mesh.num_vertices(), Eigen::Vector3d::Zero());
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    const Eigen::Vector3d n = mesh.face_normal(f);
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d p = mesh.position(mesh.F()(f, k));
-      const Eigen::Vector3d e1 = mesh.position(mesh.F()(f, (k + 1) % 3)) - p;
-      const Eigen::Vector3d e2 = mesh.position(mesh.F()(f, (k + 2) % 3)) - p;
-      normals[mesh.F()(f, k)] += std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * n;
-    }
-  }
-  for (auto& n : normals)
-    if (n.norm() > 0) n.normalize();
-  return normals;
-}
 
 Eigen::Vector3d unit_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d n = (b - a).cross(c - a);
@@ -207,34 +191,9 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   r.edge_max = edges.max;
 
   // ---- closest points of the quad's vertices and face centroids on the input
-  std::vector<Triangle> input_triangles(input.num_faces());
-  for (int f = 0; f < input.num_faces(); ++f) input_triangles[f] = {input.F()(f, 0), input.F()(f, 1), input.F()(f, 2)};
-  const TriangleBvh input_bvh(input.V(), input_triangles);
-  const std::vector<Eigen::Vector3d> input_vertex_normals = vertex_normals(input);
-  // The input's normal at a closest point: where the surface has one (inside a
-  // triangle) that triangle's normal; on an edge the mean of its two faces'
-  // normals, at a vertex its angle-weighted normal, so that a point on a crease
-  // is not judged against one side only.
-  auto input_normal_at = [&](const ClosestPoint& c) -> Eigen::Vector3d {
-    constexpr double kOnEdge = 1e-6;  // barycentric coordinate below which the point is on the opposite edge
-    int zero_corner = -1, zeros = 0;
-    for (int k = 0; k < 3; ++k)
-      if (c.barycentric[k] <= kOnEdge) {
-        zero_corner = k;
-        ++zeros;
-      }
-    Eigen::Vector3d n = input.face_normal(c.triangle);
-    if (zeros == 1) {
-      const int h = 3 * c.triangle + (zero_corner + 1) % 3;  // runs along the edge opposite zero_corner
-      if (input.twin(h) >= 0) n += input.face_normal(mesh::TriMesh::face(input.twin(h)));
-    } else if (zeros >= 2) {
-      int corner = 0;
-      c.barycentric.maxCoeff(&corner);
-      n = input_vertex_normals[input.F()(c.triangle, corner)];
-    }
-    const double length = n.norm();
-    return length > 1e-12 ? Eigen::Vector3d(n / length) : input.face_normal(c.triangle);
-  };
+  const std::vector<Triangle> input_triangles = triangles_of(input);
+  const SurfaceProjector input_surface(input);
+  auto input_normal_at = [&](const ClosestPoint& c) { return input_surface.normal_at(c); };
 
   std::vector<int> quad_vertices;
   for (std::size_t v = 0; v < topo.referenced.size(); ++v)
@@ -242,7 +201,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   std::vector<ClosestPoint> vertex_on_input(Q.rows());
   parallel_for(static_cast<long>(quad_vertices.size()), threads, [&](long i) {
     const int v = quad_vertices[i];
-    vertex_on_input[v] = input_bvh.closest_point(row(Q, v));
+    vertex_on_input[v] = input_surface.closest_point(row(Q, v));
   });
   std::vector<double> quad_vertex_d2(quad_vertices.size());
   for (std::size_t i = 0; i < quad_vertices.size(); ++i)
@@ -257,7 +216,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
       centroid += row(Q, face[k]);
     }
     centroid /= static_cast<double>(face.size());
-    face_flipped[f] = newell.dot(input_normal_at(input_bvh.closest_point(centroid))) < 0;
+    face_flipped[f] = newell.dot(input_normal_at(input_surface.closest_point(centroid))) < 0;
   });
   for (char flipped : face_flipped) r.flipped_faces += flipped;
 
@@ -302,7 +261,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   std::vector<double> quad_face_d2(quad_samples.size()), normal_error(quad_samples.size());
   parallel_for(static_cast<long>(quad_samples.size()), threads, [&](long i) {
     const FaceSample& s = quad_samples[i];
-    const ClosestPoint c = input_bvh.closest_point(s.point);
+    const ClosestPoint c = input_surface.closest_point(s.point);
     quad_face_d2[i] = c.squared_distance;
     const Triangle& t = split.triangles[s.triangle];
     const Eigen::Vector3d n_quad = unit_normal(row(Q, t[0]), row(Q, t[1]), row(Q, t[2]));

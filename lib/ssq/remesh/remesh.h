@@ -9,7 +9,8 @@
 // and oriented like the input (charts are right-handed with the outward
 // normal), with the genus and components of the complex's surface, and only
 // nodes can be extraordinary (valence = number of patch corners at the node).
-// Element quality is what the parameterization decides.
+// Element quality is what the parameterization decides (smooth_on_surface.h
+// then repairs inverted corners without changing connectivity).
 #include <vector>
 
 #include "ssq/complex/complex.h"
