@@ -10,6 +10,9 @@
 MESHES ?= meshes
 OUT ?= remeshed
 SSQ_BIN ?= $(patsubst %/,%,$(dir $(shell command -v ssq-laplace 2>/dev/null)))
+# The band search's size. Unlike ssq-quadrangulate, which widens it by itself,
+# the rules run one search: for targets beyond ~80 × 1.4 patches (e.g. 20000
+# faces at d = 8), raise both in proportion (say 3500 and 290).
 COARSE_VERTICES ?= 1000
 BAND_PAIRS ?= 81
 CANDIDATES ?= 20
