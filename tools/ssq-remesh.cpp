@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app->add_flag("--ascii", ascii, "Write PLY as ASCII");
   app->add_option("--smooth", smooth_sweeps,
-                  "Sweeps of tangential smoothing near inverted corners, on the input surface (0: the §5.3 samples as they are)")
+                  "Sweeps of tangential smoothing near inverted corners and flipped faces, on the input surface (0: the §5.3 samples as they are)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   app->add_flag("--patch-ids", patch_ids, "Write each quad's patch (PLY face property label, OBJ groups patch_<id>)");
@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
                                         : ""));
     if (smooth_sweeps > 0) {
       const remesh::SmoothingResult s = remesh::smooth_on_surface(mesh, result.quads, smooth_sweeps);
-      if (s.inverted_before > 0)
-        log::info("smoothing near inverted corners: " + std::to_string(s.inverted_before) + " -> " +
-                  std::to_string(s.inverted_after) + " (" + std::to_string(s.moves) + " vertex moves)");
+      if (s.defects_before > 0)
+        log::info("smoothing near inverted corners and flipped faces: " + std::to_string(s.defects_before) + " -> " +
+                  std::to_string(s.defects_after) + " (" + std::to_string(s.moves) + " vertex moves)");
     }
     io::MeshAttributes attributes;
     if (patch_ids) attributes.face_label = result.face_patch;

@@ -12,11 +12,11 @@ namespace {
 // A move may lower the worst corner of the quads around a vertex to this
 // scaled Jacobian (corner angles between 30° and 150°), not further.
 constexpr double kAcceptableJacobian = 0.5;
-// Vertices this many edges from a quad with an inverted corner are moved.
+// Vertices this many edges from a defective quad are moved.
 constexpr int kRadius = 2;
 
 struct LocalShape {
-  int inverted = 0;
+  int defects = 0;
   double worst = std::numeric_limits<double>::infinity();
 };
 
@@ -53,34 +53,43 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     const double lengths = e1.norm() * e2.norm();
     return lengths > 0 ? e1.cross(e2).dot(normal[face[k]]) / lengths : 0.0;
   };
-  auto shape_around = [&](int v) {
+  // A face is flipped when its Newell normal opposes the surface's at the
+  // point nearest its centroid (as ssq-quality decides it).
+  auto flipped = [&](const std::vector<int>& face) {
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      newell += position(face[k]).cross(position(face[(k + 1) % face.size()]));
+      centroid += position(face[k]);
+    }
+    centroid /= static_cast<double>(face.size());
+    return newell.dot(projector.normal_at(projector.closest_point(centroid))) < 0;
+  };
+  // Inverted corners and flipped faces among `faces`, and their worst corner.
+  auto shape_of = [&](const std::vector<int>& faces) {
     LocalShape s;
-    for (int f : incident[v])
+    for (int f : faces) {
       for (std::size_t k = 0; k < quads.faces[f].size(); ++k) {
         const double j = corner_jacobian(quads.faces[f], k);
-        s.inverted += j <= 0;
+        s.defects += j <= 0;
         s.worst = std::min(s.worst, j);
       }
+      s.defects += flipped(quads.faces[f]);
+    }
     return s;
   };
-  auto count_inverted = [&] {
-    long count = 0;
-    for (const auto& face : quads.faces)
-      for (std::size_t k = 0; k < face.size(); ++k) count += corner_jacobian(face, k) <= 0;
-    return count;
-  };
+  std::vector<int> all_faces(quads.faces.size());
+  for (std::size_t f = 0; f < all_faces.size(); ++f) all_faces[f] = static_cast<int>(f);
 
-  // The vertices within kRadius edges of a quad with an inverted corner.
+  // The vertices within kRadius edges of a flipped quad or one with an inverted corner.
   auto near_defects = [&] {
     std::vector<int> distance(nv, -1), frontier;
-    for (const auto& face : quads.faces)
-      for (std::size_t k = 0; k < face.size(); ++k)
-        if (corner_jacobian(face, k) <= 0)
-          for (int v : face)
-            if (distance[v] < 0) {
-              distance[v] = 0;
-              frontier.push_back(v);
-            }
+    for (int f : all_faces)
+      if (shape_of({f}).defects > 0)
+        for (int v : quads.faces[f])
+          if (distance[v] < 0) {
+            distance[v] = 0;
+            frontier.push_back(v);
+          }
     for (std::size_t i = 0; i < frontier.size(); ++i)
       if (distance[frontier[i]] < kRadius)
         for (int w : neighbours[frontier[i]])
@@ -92,7 +101,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     return frontier;
   };
 
-  result.inverted_before = count_inverted();
+  result.defects_before = shape_of(all_faces).defects;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     const std::vector<int> region = near_defects();
     if (region.empty()) break;
@@ -102,24 +111,40 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
       Eigen::Vector3d target = Eigen::Vector3d::Zero();
       for (int w : neighbours[v]) target += position(w);
       target /= static_cast<double>(neighbours[v].size());
-      Eigen::Vector3d d = target - p;
-      d -= d.dot(normal[v]) * normal[v];
-      const quality::ClosestPoint moved = projector.closest_point(p + step * d);
-      const LocalShape before = shape_around(v);
+      auto tangential = [&](Eigen::Vector3d d) { return Eigen::Vector3d(d - d.dot(normal[v]) * normal[v]); };
+      // Candidate moves: the smoothing step, and shorter or longer ones and
+      // steps towards each neighbour, which can untangle a fold the mean cannot.
+      const Eigen::Vector3d d = tangential(target - p);
+      std::vector<Eigen::Vector3d> moves = {step * d, d, 0.25 * d};
+      for (int w : neighbours[v]) moves.push_back(0.5 * tangential(position(w) - p));
+      const LocalShape before = shape_of(incident[v]);
       const Eigen::Vector3d old_normal = normal[v];
-      quads.V.row(v) = moved.point.transpose();
-      normal[v] = projector.normal_at(moved);
-      const LocalShape after = shape_around(v);
-      if (after.inverted < before.inverted ||
-          (after.inverted == before.inverted && after.worst >= std::min(before.worst, kAcceptableJacobian))) {
-        ++result.moves;
-      } else {
-        quads.V.row(v) = p.transpose();
-        normal[v] = old_normal;
+      LocalShape best = before;
+      Eigen::Vector3d best_point = p, best_normal = old_normal;
+      bool found = false;
+      for (const Eigen::Vector3d& move : moves) {
+        const quality::ClosestPoint moved = projector.closest_point(p + move);
+        quads.V.row(v) = moved.point.transpose();
+        normal[v] = projector.normal_at(moved);
+        const LocalShape after = shape_of(incident[v]);
+        const bool acceptable = after.defects < before.defects ||
+                                (after.defects == before.defects &&
+                                 after.worst >= std::min(before.worst, kAcceptableJacobian));
+        // The first acceptable move (the plain smoothing step when it is), unless a later one removes more inverted corners.
+        if (acceptable && (!found || after.defects < best.defects)) {
+          best = after;
+          best_point = moved.point;
+          best_normal = normal[v];
+          found = true;
+        }
+        if (found && best.defects == 0 && before.defects == 0) break;
       }
+      quads.V.row(v) = best_point.transpose();
+      normal[v] = best_normal;
+      result.moves += found;
     }
   }
-  result.inverted_after = count_inverted();
+  result.defects_after = shape_of(all_faces).defects;
   return result;
 }
 

@@ -34,8 +34,8 @@ TEST_CASE("smoothing on the surface repairs inverted corners and keeps vertices 
   REQUIRE(inverted_on_sphere(quads) > 0);
 
   const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
-  CHECK(result.inverted_before > 0);
-  CHECK(result.inverted_after == 0);
+  CHECK(result.defects_before > 0);
+  CHECK(result.defects_after == 0);
   CHECK(inverted_on_sphere(quads) == 0);
   CHECK(quads.faces == faces);  // connectivity untouched
   for (int i = 0; i < quads.V.rows(); ++i) {
@@ -50,7 +50,7 @@ TEST_CASE("smoothing leaves a quad mesh without inverted corners as it is", "[re
   mesh::PolygonSoup quads = test::quad_cube(6, 1.0);
   const mesh::Vertices before = quads.V;
   const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
-  CHECK(result.inverted_before == 0);
+  CHECK(result.defects_before == 0);
   CHECK(result.moves == 0);
   CHECK(quads.V == before);
 }
