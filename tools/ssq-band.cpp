@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
                                   "Choose the eigenvector whose complex has about this many patches")
                       ->check(CLI::PositiveNumber);
   app->add_option("--target-faces", target_faces,
-                  "Or: wanted quads of the final mesh, patches = faces / density² [default: 0.6 × fine vertices]")
+                  "Or: wanted quads of the final mesh, patches = faces / density², more on a surface of genus > 1 (see ssq-band(1)) [default: 0.6 × fine vertices]")
       ->check(CLI::PositiveNumber)
       ->excludes(patches);
   app->add_option("--density", density, "Preferred d × d quads per patch for --target-faces")
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     const double vertex_fraction = double(mesh.num_vertices()) / fine;
     const int faces = target_faces ? *target_faces : std::max(1, static_cast<int>(std::lround(0.6 * fine)));
     const int target = target_patches ? *target_patches
-                                      : std::max(4, static_cast<int>(std::lround(double(faces) / (density * density))));
+                                      : select::target_patches(faces, density, mesh.euler_characteristic(), dual);
     log::Progress progress("band");
     const select::BandTable table = select::band_table(mesh, eigs, io::display_name(eigs_path), vertex_fraction);
     progress.done(std::to_string(table.rows.size()) + " complexes");

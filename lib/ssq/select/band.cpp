@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/util/errors.h"
@@ -30,6 +31,18 @@ BandTable band_table(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs,
     table.rows.push_back(row);
   }
   return table;
+}
+
+int target_patches(int faces, int density, int euler_characteristic, bool dual) {
+  constexpr int kBalancedSaddlesPerUnitChi = 9;  // S ≥ −9χ: mean extremum valence ≤ 4.5
+  constexpr int kSmallestDensity = 5;
+  int target = std::max(4, static_cast<int>(std::lround(double(faces) / (double(density) * density))));
+  if (euler_characteristic < 0) {
+    const int balanced = (dual ? 1 : 2) * kBalancedSaddlesPerUnitChi * -euler_characteristic;
+    const int affordable = faces / (kSmallestDensity * kSmallestDensity);
+    target = std::max(target, std::min(balanced, affordable));
+  }
+  return target;
 }
 
 const BandRow& choose_band(const BandTable& table, int target_patches, bool dual) {

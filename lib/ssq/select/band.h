@@ -37,6 +37,17 @@ struct BandTable {
 BandTable band_table(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
                      double vertex_fraction, int first_index = 1, const morse::MorseSmaleOptions& options = {});
 
+// The patch count to aim for when the final mesh should have `faces` quads at
+// about density² quads per patch. On a closed surface of Euler characteristic
+// χ < 0 a complex with S saddles has S + χ extrema sharing the 4S arc ends, so
+// their mean valence is 4S/(S + χ), above 4.5 for S < −9χ: at low frequency a
+// high-genus surface gets extrema of valence 10 or more, fans of thin patches
+// that relaxation cannot straighten (Fig. 3: surfaces whose ideal complex has
+// more nodes need higher frequencies). The target is then raised towards that
+// balanced count (2S primal or S quasi-dual patches), as far as 5 × 5 quads
+// per patch allow. At least 4.
+int target_patches(int faces, int density, int euler_characteristic, bool dual);
+
 // The row whose patch count (primal, or quasi-dual when `dual`) is closest to
 // `target_patches`; ties go to the lower frequency. \pre table not empty.
 const BandRow& choose_band(const BandTable& table, int target_patches, bool dual);

@@ -30,3 +30,27 @@ TEST_CASE("standard-problem eigenvalues are mass-adjusted by the vertex fraction
   const auto table = select::band_table(m, eigs, "test", 0.25);
   for (const auto& row : table.rows) CHECK(row.mass_adjusted_eigenvalue == Approx(0.25 * row.eigenvalue));
 }
+
+TEST_CASE("on a genus-3 surface the target is raised to complexes of balanced valence", "[select]") {
+  const auto m = mesh::make_genus_surface(3, 6);
+  const int chi = m.euler_characteristic();
+  REQUIRE(chi == -4);
+  // A small face target: 1800 quads at 8 × 8 per patch would be 28 patches.
+  const int faces = 1800;
+  const int target = select::target_patches(faces, 8, chi, false);
+  CHECK(target == 72);  // 2S with S = −9χ saddles
+  CHECK(select::target_patches(faces, 8, 2, false) == 28);  // genus 0: faces / d²
+  CHECK(select::target_patches(faces, 8, chi, true) == 36);
+  CHECK(select::target_patches(500, 8, chi, false) == 20);  // capped at 5 × 5 quads per patch
+  // The chosen complex's extrema have a mean valence 4S/(#min + #max) near
+  // 4.5, where the plain target's complex has far more.
+  const auto eigs = test::smallest_eigen_file(m, 61);
+  const auto table = select::band_table(m, eigs, "test", 1.0);
+  auto mean_extremum_valence = [](const select::BandRow& r) {
+    return 4.0 * r.counts.saddle / (r.counts.min + r.counts.max);
+  };
+  const auto& balanced = select::choose_band(table, target, false);
+  const auto& plain = select::choose_band(table, 28, false);
+  CHECK(mean_extremum_valence(balanced) <= 4.5 * 1.15);
+  CHECK(mean_extremum_valence(plain) > mean_extremum_valence(balanced));
+}
