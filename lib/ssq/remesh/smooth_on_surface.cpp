@@ -77,14 +77,20 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     }
     return s;
   };
-  std::vector<int> all_faces(quads.faces.size());
-  for (std::size_t f = 0; f < all_faces.size(); ++f) all_faces[f] = static_cast<int>(f);
+  // Defects per face, kept up to date as vertices move (a move changes only the faces around it).
+  std::vector<int> face_defects(quads.faces.size());
+  for (std::size_t f = 0; f < face_defects.size(); ++f) face_defects[f] = shape_of({static_cast<int>(f)}).defects;
+  auto total_defects = [&] {
+    long total = 0;
+    for (int d : face_defects) total += d;
+    return total;
+  };
 
   // The vertices within kRadius edges of a flipped quad or one with an inverted corner.
   auto near_defects = [&] {
     std::vector<int> distance(nv, -1), frontier;
-    for (int f : all_faces)
-      if (shape_of({f}).defects > 0)
+    for (std::size_t f = 0; f < face_defects.size(); ++f)
+      if (face_defects[f] > 0)
         for (int v : quads.faces[f])
           if (distance[v] < 0) {
             distance[v] = 0;
@@ -101,7 +107,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     return frontier;
   };
 
-  result.defects_before = shape_of(all_faces).defects;
+  result.defects_before = total_defects();
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     const std::vector<int> region = near_defects();
     if (region.empty()) break;
@@ -142,9 +148,11 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
       quads.V.row(v) = best_point.transpose();
       normal[v] = best_normal;
       result.moves += found;
+      if (found)
+        for (int f : incident[v]) face_defects[f] = shape_of({f}).defects;
     }
   }
-  result.defects_after = shape_of(all_faces).defects;
+  result.defects_after = total_defects();
   return result;
 }
 
