@@ -136,14 +136,14 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         const bool acceptable = after.defects < before.defects ||
                                 (after.defects == before.defects &&
                                  after.worst >= std::min(before.worst, kAcceptableJacobian));
-        // The first acceptable move (the plain smoothing step when it is), unless a later one removes more inverted corners.
+        // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
         if (acceptable && (!found || after.defects < best.defects)) {
           best = after;
           best_point = moved.point;
           best_normal = normal[v];
           found = true;
         }
-        if (found && best.defects == 0 && before.defects == 0) break;
+        if (found && best.defects == 0) break;
       }
       quads.V.row(v) = best_point.transpose();
       normal[v] = best_normal;
