@@ -27,6 +27,10 @@ namespace fs = std::filesystem;
 
 // Relaxed candidates of the ranking tried, best first, before settling for the least defective.
 constexpr std::size_t kRelaxationAttempts = 8;
+// A valid quad mesh this close to the input (Hausdorff distance over the
+// bounding-box diagonal) ends the search; a valid one that cuts across thin
+// features (a quad spanning a leg's tip is as valid as any) does not.
+constexpr double kFaithfulHausdorff = 0.01;
 // A band search whose best complex has fewer than this fraction of the target
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
@@ -125,9 +129,13 @@ struct Attempt {
   std::size_t failed_checks = 0;  // 0: valid
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
   long defects = 0;                // flipped faces + inverted corners
+  double hausdorff = 0;            // relative to the bounding-box diagonal
+  bool faithful() const { return hausdorff <= kFaithfulHausdorff; }
+  // Good enough to stop trying the others.
+  bool final() const { return failed_checks == 0 && faithful(); }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !bijective, defects) <
-           std::make_tuple(other.failed_checks, !other.bijective, other.defects);
+    return std::make_tuple(failed_checks, !faithful(), !bijective, defects, hausdorff) <
+           std::make_tuple(other.failed_checks, !other.faithful(), !other.bijective, other.defects, other.hausdorff);
   }
 };
 
@@ -185,6 +193,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
                               std::to_string(context.threads)}));
     attempt.quality = io::read_document(attempt.quality_file, "quality");
     attempt.failed_checks = attempt.quality["failures"].size();
+    attempt.hausdorff = attempt.quality["distance"]["hausdorff_relative"].get<double>();
     attempt.defects =
         attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
     out.attempt = attempt;
@@ -323,9 +332,10 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh wins, else the one failing fewest checks, from a
+  // the first valid quad mesh within 1 % Hausdorff distance of the input wins,
+  // else the one failing fewest checks, within that distance if any, from a
   // bijective parameterization if any, with the fewest flipped faces and
-  // inverted corners (the earlier candidate on a tie). Candidates run a batch
+  // inverted corners, then the closest (the earlier candidate on a tie). Candidates run a batch
   // of --threads at a time; the choice is made in ranking order, so it does
   // not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
@@ -338,7 +348,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
       1, options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
   std::optional<Attempt> best;
   std::size_t tried = 0;
-  for (std::size_t first = 0; first < relaxed.size() && !(best && best->failed_checks == 0); first += batch) {
+  for (std::size_t first = 0; first < relaxed.size() && !(best && best->final()); first += batch) {
     const std::size_t count = std::min(batch, relaxed.size() - first);
     std::vector<CandidateRun> runs(count);
     std::vector<std::thread> workers;
@@ -350,7 +360,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     for (auto& w : workers) w.join();
     for (const CandidateRun& c : runs) {
       for (const StageRun& stage : c.stages) run.record(stage);
-      if (best && best->failed_checks == 0) continue;  // later ones of the batch ran, but the choice is made
+      if (best && best->final()) continue;  // later ones of the batch ran, but the choice is made
       if (c.error) std::rethrow_exception(c.error);
       ++tried;
       if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;
