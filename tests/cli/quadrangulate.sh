@@ -2,7 +2,8 @@
 # The driver: --target-faces lands within ±15 % of the target, the result is
 # a valid quad mesh, the kept work folder's commands.sh re-runs the stages to
 # the same bytes, pipeline.json records every stage and the verdict, and
-# --require-valid writes only valid results; a large target widens the band.
+# --require-valid writes only valid results; a large target widens the band;
+# among valid candidates the closest to the input is chosen.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -51,6 +52,16 @@ else
   grep -q "gave a valid quad mesh" strict.err || fail "--require-valid: $(tail -1 strict.err)"
 fi
 echo "spot: valid $valid, --require-valid exit $status"
+# Unless the result is valid and within 1 % of the input (which ends the
+# search), no valid candidate tried is closer to the input than the result.
+chosen=$(jq '.distance.hausdorff_relative' spotwork/quality.json)
+if ! jq -e '.valid and .distance.hausdorff_relative <= 0.01' spotwork/quality.json >/dev/null; then
+  for q in spotwork/quality.[0-9]*.json; do
+    jq -e --argjson chosen "$chosen" --argjson valid "$valid" \
+      '(.valid | not) or ($valid and .distance.hausdorff_relative >= $chosen)' "$q" >/dev/null ||
+      fail "$q is valid and closer to the input than the result"
+  done
+fi
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"
