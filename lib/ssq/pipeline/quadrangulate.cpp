@@ -31,6 +31,9 @@ constexpr std::size_t kRelaxationAttempts = 8;
 // bounding-box diagonal) ends the search; a valid one that cuts across thin
 // features (a quad spanning a leg's tip is as valid as any) does not.
 constexpr double kFaithfulHausdorff = 0.01;
+// ... and so must a face count within this fraction of the target (with d × d
+// quads per patch, the face count moves in steps of (2d + 1) per patch).
+constexpr double kTargetTolerance = 0.15;
 // A band search whose best complex has fewer than this fraction of the target
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
@@ -130,12 +133,14 @@ struct Attempt {
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
   long defects = 0;                // flipped faces + inverted corners
   double hausdorff = 0;            // relative to the bounding-box diagonal
+  bool on_target = false;          // quads within ±15 % of the target
   bool faithful() const { return hausdorff <= kFaithfulHausdorff; }
   // Good enough to stop trying the others.
-  bool final() const { return failed_checks == 0 && faithful(); }
+  bool final() const { return failed_checks == 0 && faithful() && on_target; }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !faithful(), !bijective, defects, hausdorff) <
-           std::make_tuple(other.failed_checks, !other.faithful(), !other.bijective, other.defects, other.hausdorff);
+    return std::make_tuple(failed_checks, !faithful(), !on_target, !bijective, defects, hausdorff) <
+           std::make_tuple(other.failed_checks, !other.faithful(), !other.on_target, !other.bijective, other.defects,
+                           other.hausdorff);
   }
 };
 
@@ -194,6 +199,8 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     attempt.quality = io::read_document(attempt.quality_file, "quality");
     attempt.failed_checks = attempt.quality["failures"].size();
     attempt.hausdorff = attempt.quality["distance"]["hausdorff_relative"].get<double>();
+    attempt.on_target = std::abs(attempt.quality["quad"]["quads"].get<double>() - context.target_faces) <=
+                        kTargetTolerance * context.target_faces;
     attempt.defects =
         attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
     out.attempt = attempt;
@@ -332,10 +339,11 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh within 1 % Hausdorff distance of the input wins,
-  // else the one failing fewest checks, within that distance if any, from a
-  // bijective parameterization if any, with the fewest flipped faces and
-  // inverted corners, then the closest (the earlier candidate on a tie). Candidates run a batch
+  // the first valid quad mesh within 1 % Hausdorff distance of the input and
+  // ±15 % of the face target wins, else the one failing fewest checks, within
+  // that distance if any, on target if any, from a bijective parameterization
+  // if any, with the fewest flipped faces and inverted corners, then the
+  // closest (the earlier candidate on a tie). Candidates run a batch
   // of --threads at a time; the choice is made in ranking order, so it does
   // not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
