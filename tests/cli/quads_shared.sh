@@ -6,7 +6,9 @@
 # watertight, manifold, oriented, genus and components kept) whose
 # extraordinary vertices are exactly the complex's irregular nodes, with a
 # mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on these
-# meshes yet; see bench/results/relax.md.)
+# meshes yet for this fixed eigenvector; see bench/results/relax.md.) Then the
+# driver with its defaults: a valid quad mesh (flip-free too) within ±15 % of
+# the default face target.
 source "$(dirname "$0")/lib.sh"
 need_shared
 
@@ -48,6 +50,16 @@ for x in problems:
 sys.exit(1 if problems else 0)
 PY
   done
+done
+for name in spot bob fandisk; do
+  mesh=$SSQ_SHARED/meshes/$name.obj
+  ssq-quadrangulate -q "$mesh" -o "$name.auto.obj" --keep "$name.work" 2>driver.err ||
+    fail "$name: ssq-quadrangulate failed: $(tail -1 driver.err)"
+  jq -e '.valid' "$name.work/pipeline.json" >/dev/null ||
+    fail "$name: the driver's result is not valid: $(jq -c .failures "$name.work/pipeline.json")"
+  jq -e '(0.6 * .input.vertices) as $target | (.quad.quads - $target | fabs) <= 0.15 * $target' \
+    "$name.work/quality.json" >/dev/null || fail "$name: $(jq .quad.quads "$name.work/quality.json") quads off target"
+  echo "$name driver: $(jq -c '[.quad.quads, .angles.sigma, .distance.hausdorff_relative]' "$name.work/quality.json")"
 done
 no_leftovers
 echo "quads_shared: ok"
