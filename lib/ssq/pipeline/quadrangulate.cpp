@@ -304,26 +304,23 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
       band = band_search(run, input, n, report.target_faces, options.preferred_density, coarse, pairs);
     }
   }
-  const bool multiresolution = band.multiresolution;
-  const int band_pairs = band.pairs;
-  const io::Json& band_table = band.table;
-  report.target_patches = band_table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
+  report.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
 
   // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
   std::string eigs = run.file("coarse.eigs.json");
   std::vector<std::string> candidates;
-  if (multiresolution) {
+  if (band.multiresolution) {
     eigs = run.file("eigs.json");
     run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
     run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
               {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k", std::to_string(std::min(options.fine_pairs, n - 1)),
-               "--sigma", to_text(band_table["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
+               "--sigma", to_text(band.table["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
   } else {
     // The band was computed on this very mesh: the candidates are the rows around the choice.
-    const int chosen = band_table["choice"]["index"].get<int>();
-    const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band_pairs - options.fine_pairs));
+    const int chosen = band.table["choice"]["index"].get<int>();
+    const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band.pairs - options.fine_pairs));
     std::string list;
-    for (int i = first; i < std::min(band_pairs, first + options.fine_pairs); ++i)
+    for (int i = first; i < std::min(band.pairs, first + options.fine_pairs); ++i)
       list += (list.empty() ? "" : ",") + std::to_string(i);
     candidates = {"--vectors", list};
   }

@@ -193,7 +193,6 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   // ---- closest points of the quad's vertices and face centroids on the input
   const std::vector<Triangle> input_triangles = triangles_of(input);
   const SurfaceProjector input_surface(input);
-  auto input_normal_at = [&](const ClosestPoint& c) { return input_surface.normal_at(c); };
 
   std::vector<int> quad_vertices;
   for (std::size_t v = 0; v < topo.referenced.size(); ++v)
@@ -208,16 +207,8 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
     quad_vertex_d2[i] = vertex_on_input[quad_vertices[i]].squared_distance;
 
   std::vector<char> face_flipped(quad.faces.size(), 0);
-  parallel_for(static_cast<long>(quad.faces.size()), threads, [&](long f) {
-    const auto& face = quad.faces[f];
-    Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      newell += row(Q, face[k]).cross(row(Q, face[(k + 1) % face.size()]));
-      centroid += row(Q, face[k]);
-    }
-    centroid /= static_cast<double>(face.size());
-    face_flipped[f] = newell.dot(input_normal_at(input_surface.closest_point(centroid))) < 0;
-  });
+  parallel_for(static_cast<long>(quad.faces.size()), threads,
+               [&](long f) { face_flipped[f] = input_surface.opposes(Q, quad.faces[f]); });
   for (char flipped : face_flipped) r.flipped_faces += flipped;
 
   // ---- corner angles and scaled Jacobians of the quads
@@ -233,7 +224,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
       angles.add(angle);
       ++r.angle_histogram[std::min(kAngleBins - 1, static_cast<int>(angle / 5.0))];
       const double lengths = e1.norm() * e2.norm();
-      const double jacobian = lengths > 0 ? cross.dot(input_normal_at(vertex_on_input[face[k]])) / lengths : 0.0;
+      const double jacobian = lengths > 0 ? cross.dot(input_surface.normal_at(vertex_on_input[face[k]])) / lengths : 0.0;
       jacobians.add(jacobian);
       if (jacobian <= 0) ++r.inverted_corners;
     }

@@ -49,4 +49,15 @@ Eigen::Vector3d SurfaceProjector::normal_at(const ClosestPoint& c) const {
   return length > 1e-12 ? Eigen::Vector3d(n / length) : mesh_.face_normal(c.triangle);
 }
 
+bool SurfaceProjector::opposes(const mesh::Vertices& V, const std::vector<int>& face) const {
+  Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    const Eigen::Vector3d p = V.row(face[k]).transpose();
+    newell += p.cross(Eigen::Vector3d(V.row(face[(k + 1) % face.size()]).transpose()));
+    centroid += p;
+  }
+  centroid /= static_cast<double>(face.size());
+  return newell.dot(normal_at(closest_point(centroid))) < 0;
+}
+
 }  // namespace ssq::quality

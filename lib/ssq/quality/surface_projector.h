@@ -29,6 +29,10 @@ class SurfaceProjector {
   // one side only.
   Eigen::Vector3d normal_at(const ClosestPoint& c) const;
 
+  // Whether polygon `face` of vertices V is flipped: its Newell normal points
+  // against the surface's normal at the point nearest its centroid.
+  bool opposes(const mesh::Vertices& V, const std::vector<int>& face) const;
+
  private:
   const mesh::TriMesh& mesh_;
   TriangleBvh bvh_;

@@ -53,17 +53,6 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     const double lengths = e1.norm() * e2.norm();
     return lengths > 0 ? e1.cross(e2).dot(normal[face[k]]) / lengths : 0.0;
   };
-  // A face is flipped when its Newell normal opposes the surface's at the
-  // point nearest its centroid (as ssq-quality decides it).
-  auto flipped = [&](const std::vector<int>& face) {
-    Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      newell += position(face[k]).cross(position(face[(k + 1) % face.size()]));
-      centroid += position(face[k]);
-    }
-    centroid /= static_cast<double>(face.size());
-    return newell.dot(projector.normal_at(projector.closest_point(centroid))) < 0;
-  };
   // Inverted corners and flipped faces among `faces`, and their worst corner.
   auto shape_of = [&](const std::vector<int>& faces) {
     LocalShape s;
@@ -73,7 +62,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         s.defects += j <= 0;
         s.worst = std::min(s.worst, j);
       }
-      s.defects += flipped(quads.faces[f]);
+      s.defects += projector.opposes(quads.V, quads.faces[f]);  // flipped, as ssq-quality decides it
     }
     return s;
   };
