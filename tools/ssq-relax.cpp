@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   app->add_option("--max-iterations", options.max_iterations, "Relaxation iterations at most")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  app->add_option("--max-refinements", options.max_refinements,
+                  "Refinements by anti-cancellation (§5.2.3) at most when merged arcs or flipped triangles remain; 0: none")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   app->add_flag("--no-relocation", no_relocation, "Only solve and swap: do not move nodes (§5.2.2)");
   app->add_flag("--best-effort", best_effort,
                 "Exit 0 even when the iteration limit is reached or flipped triangles or merged arcs remain");
@@ -38,7 +42,8 @@ int main(int argc, char** argv) {
     log::info("distortion " + std::to_string(result.distortion.mean) + ", " +
               std::to_string(result.distortion.flipped) + " flipped triangles, " +
               std::to_string(result.merged_edges) + " merged arc edges after " +
-              std::to_string(result.iterations.size()) + " iterations" +
+              std::to_string(result.iterations.size()) + " iterations, " + std::to_string(result.refinements) +
+              " refinements" +
               (result.converged ? "" : " (iteration limit reached)"));
     // Refuse before writing: a Makefile must not find a parameterization next to a failed status.
     if (!best_effort && (!result.converged || result.distortion.flipped > 0 || result.merged_edges > 0 || result.chart_defects > 0))
@@ -49,7 +54,9 @@ int main(int argc, char** argv) {
                            (result.converged ? "" : ", iteration limit reached") +
                            "); nothing written; --best-effort writes it anyway");
     const io::Json header = io::document_header(
-        "param", 1, "ssq-relax", {{"max_iterations", options.max_iterations}, {"relocation", options.relocate}});
+        "param", 1, "ssq-relax", {{"max_iterations", options.max_iterations},
+                                                {"relocation", options.relocate},
+                                                {"max_refinements", options.max_refinements}});
     const io::Json source = {{"mesh", io::display_name(mesh_path)}, {"complex", io::display_name(complex_path)}};
     io::write_document(output, param::to_json(mesh, result, header, source));
   });

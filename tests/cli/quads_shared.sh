@@ -8,7 +8,8 @@
 # mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on these
 # meshes yet for this fixed eigenvector; see bench/results/relax.md.) Then the
 # driver with its defaults: a valid quad mesh (flip-free too) within ±15 % of
-# the default face target.
+# the default face target. Refinement (§5.2.3) must never make the
+# relaxation worse and must help on some of these complexes.
 source "$(dirname "$0")/lib.sh"
 need_shared
 
@@ -22,6 +23,14 @@ for name in spot bob fandisk; do
     ssq-relax "$mesh" "$kind.json" --best-effort -o "$name.$kind.param.json" 2>relax.err ||
       fail "$name $kind: ssq-relax failed: $(tail -1 relax.err)"
     ! grep -q "instead" relax.err || fail "$name $kind: $(grep -m1 instead relax.err)"
+    ssq-relax -q "$mesh" "$kind.json" --best-effort --max-refinements 0 -o unrefined.json
+    python3 - "$name.$kind.param.json" unrefined.json >>refinement.txt <<'PY'
+import json, sys
+(r, u) = (json.load(open(f)) for f in sys.argv[1:])
+key = lambda p: (p["distortion"]["flipped_triangles"], p["merged_edges"])
+kept = sum(i["refinements"] for i in r["iterations"])
+print(json.dumps({"run": sys.argv[1], "unrefined": key(u), "refined": key(r), "kept": kept}))
+PY
     ssq-remesh -q "$mesh" "$name.$kind.param.json" -d 8 -o quad.obj
     ssq-quality "$mesh" quad.obj --json >quality.json
     python3 - "$name" "$kind" <<'PY' || fail "$name $kind: quad mesh checks failed"
@@ -51,6 +60,17 @@ sys.exit(1 if problems else 0)
 PY
   done
 done
+# Refinement by anti-cancellation (§5.2.3) is kept only when it helps: never
+# more flipped chart triangles (then merged arc edges) than relaxing the
+# input complex alone, and on these meshes it does help somewhere.
+cat refinement.txt
+python3 - <<'PY' || fail "refinement made a relaxation worse or never helped"
+import json
+runs = [json.loads(line) for line in open("refinement.txt")]
+worse = [r for r in runs if r["refined"] > r["unrefined"]]
+better = [r for r in runs if r["refined"] < r["unrefined"]]
+raise SystemExit(1 if worse or not better or len(runs) != 6 else 0)
+PY
 for name in spot bob fandisk; do
   mesh=$SSQ_SHARED/meshes/$name.obj
   ssq-quadrangulate -q "$mesh" -o "$name.auto.obj" --keep "$name.work" 2>driver.err ||

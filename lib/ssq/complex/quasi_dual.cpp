@@ -8,6 +8,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "ssq/mesh/shortest_path.h"
 #include "ssq/util/errors.h"
 
 namespace ssq::complex {
@@ -24,44 +25,6 @@ Patch starting_at_min(const Complex& c, const Patch& p) {
   }
   return r;
 }
-
-// Shortest path by edge length from `from` to `to` through vertices with allowed[v] set.
-std::vector<int> shortest_path(const mesh::TriMesh& mesh, int from, int to, const std::vector<char>& allowed,
-                               std::vector<double>& distance, std::vector<int>& previous, std::vector<int>& touched) {
-  for (int v : touched) {
-    distance[v] = std::numeric_limits<double>::infinity();
-    previous[v] = -1;
-  }
-  touched.clear();
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[from] = 0;
-  touched.push_back(from);
-  queue.push({0, from});
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v]) continue;
-    if (v == to) break;
-    for (int h : mesh.outgoing_halfedges(v)) {
-      const int u = mesh.head(h);
-      if (!allowed[u]) continue;
-      const double du = d + (mesh.position(u) - mesh.position(v)).norm();
-      if (du < distance[u]) {
-        if (previous[u] < 0 && u != from) touched.push_back(u);
-        distance[u] = du;
-        previous[u] = v;
-        queue.push({du, u});
-      }
-    }
-  }
-  if (to != from && previous[to] < 0) return {};
-  std::vector<int> path{to};
-  while (path.back() != from) path.push_back(previous[path.back()]);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 
 // The dual patches are the regions of the surface cut along the diagonals.
 // Corners (halfedge h = the corner at tail(h) in face(h)) are joined inside
@@ -195,8 +158,8 @@ Complex quasi_dual_complex(const mesh::TriMesh& mesh, const Complex& primal) {
   std::vector<std::vector<int>> owned(np);
   for (int v = 0; v < nv; ++v)
     if (primal.vertex_patch[v] >= 0) owned[primal.vertex_patch[v]].push_back(v);
-  std::vector<double> distance(nv, std::numeric_limits<double>::infinity());
-  std::vector<int> previous(nv, -1), touched, label(nv, -1);
+  mesh::ShortestPaths paths(mesh);
+  std::vector<int> label(nv, -1);
   std::vector<char> allowed(nv, 0), on_diagonal(nv, 0);
   dual.arcs.resize(np);
   dual.vertex_patch.assign(nv, -1);
@@ -205,11 +168,11 @@ Complex quasi_dual_complex(const mesh::TriMesh& mesh, const Complex& primal) {
     const int from = primal.nodes[r.nodes[0]].vertex, to = primal.nodes[r.nodes[2]].vertex;
     for (int v : owned[p]) allowed[v] = 1;
     allowed[from] = allowed[to] = 1;
-    std::vector<int> path = shortest_path(mesh, from, to, allowed, distance, previous, touched);
+    std::vector<int> path = paths.find({from}, to, allowed);
     if (path.empty()) {
       for (int a : r.arcs)
         for (int v : primal.arcs[a].path) allowed[v] = 1;
-      path = shortest_path(mesh, from, to, allowed, distance, previous, touched);
+      path = paths.find({from}, to, allowed);
       for (int a : r.arcs)
         for (int v : primal.arcs[a].path) allowed[v] = 0;
       for (int v : owned[p]) allowed[v] = 1;

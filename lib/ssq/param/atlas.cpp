@@ -262,7 +262,7 @@ class Builder {
 
 }  // namespace
 
-Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source)
+Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source, bool warn)
     : mesh_(&mesh), complex_(complex) {
   if (!mesh.is_closed()) throw InputError(source + ": the parameterization needs a closed mesh");
   if (complex.patches.empty()) throw InputError(source + ": the complex has no patches");
@@ -275,7 +275,7 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
     build_from_arcs(source);
     arc_defects = build_gauges();
   } catch (const InputError& e) {
-    log::warning(std::string(e.what()) + "; charting the patches from the complex's vertex ownership instead");
+    if (warn) log::warning(std::string(e.what()) + "; charting the patches from the complex's vertex ownership instead");
   }
   if (arc_defects != 0) {
     complex_ = complex;
@@ -287,7 +287,7 @@ Atlas::Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const s
       build_gauges();
     }
   }
-  if (defects_ > 0)
+  if (warn && defects_ > 0)
     log::warning(source + ": the charts do not close around " + std::to_string(defects_) +
                  " regular vertices (arcs and patches disagree there); the parameterization is not bijective near them");
 }

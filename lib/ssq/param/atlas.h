@@ -50,7 +50,9 @@ class Atlas {
   //        (an arc used by other than two patch sides, a face in no patch, two
   //        patches touching without being glued). Vertices around which the
   //        charts do not close are counted (chart_defects()), not refused.
-  Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source = "complex");
+  // `warn`: say on stderr when the arcs cannot cut the faces or the charts do not close.
+  Atlas(const mesh::TriMesh& mesh, const complex::Complex& complex, const std::string& source = "complex",
+        bool warn = true);
 
   const mesh::TriMesh& mesh() const { return *mesh_; }
   // Combinatorics of the complex; node vertices follow relocations. Arc paths

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <optional>
 #include <string>
 #include <tuple>
 
+#include "ssq/complex/refine.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -82,6 +84,9 @@ std::vector<SideGluing> side_gluings(const Atlas& atlas) {
 namespace {
 
 constexpr int kPatience = 3;
+// Refinements undone in a row after which the next candidates are not tried
+// either: each costs a whole relaxation and they rarely start helping again.
+constexpr int kUndoneLimit = 3;
 
 // How far the node at vertex n is from where the parameterization wants it:
 // the incident sectors are unfolded around the node, mapped by z^(4/k) so
@@ -119,28 +124,14 @@ int node_valence(const complex::Complex& c, int node) {
 int relocate_nodes(Atlas& atlas, const EdgeWeights& weights, const std::vector<std::vector<int>>& traced) {
   const TriMesh& mesh = atlas.mesh();
   const complex::Complex c = atlas.complex();
-  // Incident traced paths of each node, oriented away from it.
-  std::vector<std::vector<std::vector<int>>> leaving(c.nodes.size());
-  for (int a = 0; a < static_cast<int>(c.arcs.size()); ++a) {
-    const auto& path = traced[a];
-    if (path.size() < 2) continue;
-    leaving[c.arcs[a].nodes[0]].push_back(path);
-    leaving[c.arcs[a].nodes[1]].push_back(std::vector<int>(path.rbegin(), path.rend()));
-  }
+  std::vector<std::vector<std::vector<int>>> branches(c.nodes.size());
+  for (auto& stretch : complex::merged_stretches(c, traced)) branches[stretch.node].push_back(std::move(stretch.path));
   int moves = 0;
   for (int node = 0; node < static_cast<int>(c.nodes.size()); ++node) {
     const int n = atlas.complex().nodes[node].vertex;
     if (!atlas.is_node_vertex(n)) continue;
     const double own = node_offset(atlas, weights, n, node_valence(c, node));
-    // Branch points of merging paths, each with the prefix leading to it.
-    std::vector<std::vector<int>> targets;
-    const auto& paths = leaving[node];
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      for (std::size_t j = i + 1; j < paths.size(); ++j) {
-        std::size_t m = 1;
-        while (m < paths[i].size() && m < paths[j].size() && paths[i][m] == paths[j][m]) ++m;
-        if (m > 1) targets.emplace_back(paths[i].begin(), paths[i].begin() + m);
-      }
+    std::vector<std::vector<int>> targets = branches[node];
     if (targets.empty())
       for (int w : mesh.one_ring(n))
         if (!atlas.is_node_vertex(w)) targets.push_back({n, w});
@@ -167,6 +158,112 @@ int relocate_nodes(Atlas& atlas, const EdgeWeights& weights, const std::vector<s
   return moves;
 }
 
+// A parameterization worth keeping: the atlas, its quality and its re-traced arcs.
+struct Snapshot {
+  std::unique_ptr<Atlas> atlas;
+  Distortion distortion;
+  int merged = 0;
+  std::vector<std::vector<int>> arcs;  // separated at the nodes
+
+  // Fewer flipped triangles, then fewer merged arc edges, then lower distortion.
+  bool better_than(const Snapshot& other) const {
+    if (!other.atlas) return true;
+    const auto rank = [](const Snapshot& s) { return std::make_tuple(s.distortion.flipped, s.merged); };
+    return rank(*this) < rank(other) ||
+           (rank(*this) == rank(other) && distortion.mean < other.distortion.mean * (1 - 1e-4));
+  }
+};
+
+// Solve, swap, relocate (§5.2.1–5.2.2) until nothing improves; appends the
+// iterations to `log` and returns the best parameterization seen.
+Snapshot relax_complex(Atlas& atlas, const EdgeWeights& weights, ParamSolver& solver, const RelaxOptions& options,
+                       std::vector<IterationRecord>& log, bool& converged) {
+  const TriMesh& mesh = atlas.mesh();
+  Snapshot best;
+  int stale = 0;  // iterations since the last improvement
+  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    IterationRecord record;
+    record.iteration = static_cast<int>(log.size());
+    solver.solve(atlas, weights);
+    record.solve_seconds = solver.last_seconds();
+    record.reused_symbolic = solver.last_reused_pattern();
+    record.distortion = measure_distortion(atlas);
+    record.swaps = atlas.swap_out_of_range();
+    record.swaps += atlas.regrow_patches();
+    const FaceCharts charts = face_charts(atlas);
+    const ChartLocator locator(mesh, charts, side_gluings(atlas));
+    const auto traced = trace_arcs(atlas, locator);
+    Snapshot now{nullptr, record.distortion, 0, traced};
+    separate_at_nodes(atlas, now.arcs);
+    now.merged = record.merged_edges = count_merged_edges(mesh, now.arcs);
+    const bool improved = now.better_than(best);
+    if (improved) {
+      now.atlas = std::make_unique<Atlas>(atlas);
+      best = std::move(now);
+    }
+    stale = improved ? 0 : stale + 1;
+    if (options.relocate) record.relocations = relocate_nodes(atlas, weights, traced);
+    log.push_back(record);
+    log::info("iteration " + std::to_string(record.iteration) + ": distortion " +
+              std::to_string(record.distortion.mean) + ", " + std::to_string(record.distortion.flipped) +
+              " flipped, " + std::to_string(record.swaps) + " swaps, " + std::to_string(record.relocations) +
+              " node moves, " + std::to_string(record.merged_edges) + " merged edges, solve " +
+              std::to_string(record.solve_seconds) + " s");
+    // A node move can make things worse before a later one makes them better
+    // (a node sliding along merged paths): stop after a few iterations
+    // without improvement, keeping the best parameterization seen.
+    if (stale >= kPatience || record.relocations == 0) {
+      converged = true;
+      break;
+    }
+  }
+  return best;
+}
+
+// The complex of a snapshot: its atlas's nodes and ownership, its re-traced arcs.
+complex::Complex complex_of(const Snapshot& s) {
+  complex::Complex c = s.atlas->complex();
+  for (std::size_t a = 0; a < s.arcs.size(); ++a) c.arcs[a].path = s.arcs[a];
+  c.vertex_patch = s.atlas->vertex_patches();
+  return c;
+}
+
+// §5.2.3: one refinement by anti-cancellation. The re-traced arcs of a
+// relaxed complex are snapped to mesh edges independently and need not fit
+// its patches, so the split is made on the complex the relaxation started
+// from (whose arcs do), at a node whose arcs still merge after relaxation:
+// the node with the longest merged stretch first, there its longest merged
+// stretch in `base`; then any stretch of `base`, longest first. Of the
+// splits that chart without more defects than `base`, the one after `skip`
+// others is returned with its atlas; nothing when there is none.
+std::unique_ptr<Atlas> refine(const TriMesh& mesh, const complex::Complex& base, int base_defects,
+                              const Snapshot& relaxed, int skip) {
+  // The longest stretch left at each node after relaxation (3 vertices at least to count).
+  std::vector<std::size_t> pressure(base.nodes.size(), 0);
+  for (const auto& stretch : complex::merged_stretches(complex_of(relaxed), relaxed.arcs))
+    if (stretch.path.size() >= 3) pressure[stretch.node] = std::max(pressure[stretch.node], stretch.path.size());
+  std::vector<std::vector<int>> base_paths;
+  for (const auto& arc : base.arcs) base_paths.push_back(arc.path);
+  // Sort key: (pressure at the node, length of the stretch in `base`).
+  std::vector<std::pair<std::pair<std::size_t, std::size_t>, complex::MergedStretch>> candidates;
+  for (auto& stretch : complex::merged_stretches(base, base_paths))
+    if (stretch.path.size() >= 3)
+      candidates.push_back({{pressure[stretch.node], stretch.path.size()}, std::move(stretch)});
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& candidate : candidates) {
+    std::optional<complex::Complex> refined = complex::split_at_branch(mesh, base, candidate.second);
+    if (!refined) continue;
+    try {
+      complex::validate_complex(mesh, *refined, "refined complex");
+      auto atlas = std::make_unique<Atlas>(mesh, *refined, "refined complex", false);
+      if (atlas->chart_defects() <= base_defects && skip-- == 0) return atlas;
+    } catch (const InputError&) {
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, const RelaxOptions& options) {
@@ -176,62 +273,42 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   result.mean_value_vertices = weights.mean_value_vertices;
   result.chart_defects = atlas->chart_defects();
   ParamSolver solver;
-  std::unique_ptr<Atlas> best;
-  Distortion best_distortion;
-  int best_merged = 0;
-  std::vector<std::vector<int>> best_arcs;  // the best parameterization's arcs, separated at the nodes
-  int stale = 0;  // iterations since the last improvement
-  for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    IterationRecord record;
-    record.iteration = iteration;
-    solver.solve(*atlas, weights);
-    record.solve_seconds = solver.last_seconds();
-    record.reused_symbolic = solver.last_reused_pattern();
-    record.distortion = measure_distortion(*atlas);
-    record.swaps = atlas->swap_out_of_range();
-    record.swaps += atlas->regrow_patches();
-    const FaceCharts charts = face_charts(*atlas);
-    const ChartLocator locator(mesh, charts, side_gluings(*atlas));
-    const auto traced = trace_arcs(*atlas, locator);
-    auto separated = traced;
-    separate_at_nodes(*atlas, separated);
-    record.merged_edges = count_merged_edges(mesh, separated);
-    // Better = fewer flipped triangles, then fewer merged arc edges, then lower distortion.
-    const auto rank = [](const Distortion& d, int merged) { return std::make_tuple(d.flipped, merged); };
-    const bool improved =
-        !best || rank(record.distortion, record.merged_edges) < rank(best_distortion, best_merged) ||
-        (rank(record.distortion, record.merged_edges) == rank(best_distortion, best_merged) &&
-         record.distortion.mean < best_distortion.mean * (1 - 1e-4));
-    if (improved) {
-      best = std::make_unique<Atlas>(*atlas);
-      best_distortion = record.distortion;
-      best_merged = record.merged_edges;
-      best_arcs = separated;
+  // Each refinement is tried on the complex whose relaxation is the best so
+  // far and kept only if relaxing it gives a better parameterization; a
+  // refinement that does not is undone and the next candidate tried.
+  Snapshot best;
+  complex::Complex best_base = complex;
+  int best_defects = result.chart_defects, tried = 0;
+  for (int attempt = 0;; ++attempt) {
+    const complex::Complex relaxing = atlas->complex();  // before relaxation moves its nodes
+    const int relaxing_defects = atlas->chart_defects();
+    result.converged = false;
+    Snapshot reached = relax_complex(*atlas, weights, solver, options, result.iterations, result.converged);
+    if (reached.better_than(best)) {
+      if (attempt > 0) {
+        best_base = relaxing;
+        best_defects = relaxing_defects;
+        ++result.refinements;
+        ++result.iterations.back().refinements;
+        log::info("refinement kept: " + std::to_string(best_base.patches.size()) + " patches");
+      }
+      best = std::move(reached);
+      tried = 0;
+    } else {
+      ++tried;
+      log::info("refinement undone: the relaxation was not better");
     }
-    stale = improved ? 0 : stale + 1;
-    if (options.relocate) record.relocations = relocate_nodes(*atlas, weights, traced);
-    result.iterations.push_back(record);
-    const std::string status = "iteration " + std::to_string(iteration) + ": distortion " +
-                               std::to_string(record.distortion.mean) + ", " +
-                               std::to_string(record.distortion.flipped) + " flipped, " +
-                               std::to_string(record.swaps) + " swaps, " + std::to_string(record.relocations) +
-                               " node moves, " + std::to_string(record.merged_edges) + " merged edges, solve " +
-                               std::to_string(record.solve_seconds) + " s";
-    log::info(status);
-    // A node move can make things worse before a later one makes them better
-    // (a node sliding along merged paths): stop after a few iterations
-    // without improvement, keeping the best parameterization seen.
-    if (stale >= kPatience || record.relocations == 0) {
-      result.converged = true;
+    if ((best.merged == 0 && best.distortion.flipped == 0) || attempt == options.max_refinements ||
+        tried == kUndoneLimit)
       break;
-    }
+    atlas = refine(mesh, best_base, best_defects, best, tried);
+    if (!atlas) break;
+    log::info("refinement: " + std::to_string(atlas->num_patches()) + " patches");
   }
-  result.atlas = std::move(best);
-  result.distortion = best_distortion;
-  result.relaxed = result.atlas->complex();
-  for (std::size_t a = 0; a < best_arcs.size(); ++a) result.relaxed.arcs[a].path = best_arcs[a];
-  result.relaxed.vertex_patch = result.atlas->vertex_patches();
-  result.merged_edges = best_merged;
+  result.relaxed = complex_of(best);
+  result.atlas = std::move(best.atlas);
+  result.distortion = best.distortion;
+  result.merged_edges = best.merged;
   for (int v = 0; v < mesh.num_vertices(); ++v) result.unknowns += !result.atlas->is_node_vertex(v);
   return result;
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Globally smooth parameterization (§5.1, Eqs. 6–7) and iterative relaxation
 // of the complex (§5.2): solve, swap out-of-range vertices across patch
-// boundaries, relocate nodes, until nothing improves.
+// boundaries, relocate nodes, until nothing improves; then, while merged
+// paths or folds remain, refine the complex once by anti-cancellation at a
+// branch point (§5.2.3) and relax again, keeping the best parameterization.
 #include <memory>
 #include <vector>
 
@@ -44,8 +46,11 @@ struct IterationRecord {
 };
 
 struct RelaxOptions {
-  int max_iterations = 30;
+  int max_iterations = 30;   // per relaxation of one complex
   bool relocate = true;
+  // Refinements by anti-cancellation (§5.2.3) when relaxation converges with
+  // merged paths or flipped triangles left; 0 relaxes the input complex only.
+  int max_refinements = 8;
 };
 
 struct RelaxResult {
@@ -56,7 +61,8 @@ struct RelaxResult {
   int merged_edges = 0;                    // of the re-traced arcs
   int mean_value_vertices = 0;
   int chart_defects = 0;                   // Atlas::chart_defects() of the input complex
-  bool converged = false;                  // stopped because nothing improved
+  bool converged = false;                  // the last relaxation stopped because nothing improved
+  int refinements = 0;                     // anti-cancellations performed
   int unknowns = 0;
 };
 

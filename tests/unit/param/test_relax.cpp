@@ -1,6 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <tuple>
+
+#include "morse/morse_fixtures.h"
 #include "param/grid_complex.h"
+#include "ssq/complex/quasi_dual.h"
+#include "ssq/morse/morse_smale.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/param/relax.h"
 #include "ssq/param/transition.h"
@@ -48,4 +53,36 @@ TEST_CASE("merged paths are gone after relaxation and the charts are bijective",
   CHECK(result.distortion.flipped == 0);
   for (int v = 0; v < mesh.num_vertices(); ++v)
     if (!result.atlas->is_node_vertex(v)) CHECK(param::in_unit_square(result.atlas->uv(v), 1e-9));
+}
+
+TEST_CASE("refinement by anti-cancellation: kept only when it improves, logged and valid", "[param]") {
+  // Relaxation alone leaves merged paths and folds on these complexes of a
+  // genus-2 surface (on a sphere it needs no refinement).
+  int refined = 0;
+  {
+    const auto mesh = mesh::make_genus_surface(2, 10);
+    const auto vectors = test::low_eigenvectors(mesh, 24);
+    for (int column : {17, 23}) {
+      const auto primal = morse::morse_smale_complex(mesh, test::column(vectors, column));
+      for (const auto& c : {primal, complex::quasi_dual_complex(mesh, primal)}) {
+        param::RelaxOptions plain;
+        plain.max_refinements = 0;
+        const auto without = param::relax(mesh, c, plain);
+        const auto with = param::relax(mesh, c);
+        CHECK(without.refinements == 0);
+        // Never worse than relaxing the input complex alone.
+        CHECK(std::make_tuple(with.distortion.flipped, with.merged_edges) <=
+              std::make_tuple(without.distortion.flipped, without.merged_edges));
+        // Each kept refinement added one extremum (and a saddle in the primal) and is in the log.
+        const bool primal_kind = c.kind == complex::ComplexKind::Primal;
+        CHECK(with.relaxed.nodes.size() == c.nodes.size() + (primal_kind ? 2 : 1) * with.refinements);
+        int logged = 0;
+        for (const auto& record : with.iterations) logged += record.refinements;
+        CHECK(logged == with.refinements);
+        CHECK_NOTHROW(complex::validate_complex(mesh, with.relaxed, "relaxed"));
+        refined += with.refinements;
+      }
+    }
+  }
+  CHECK(refined > 0);
 }
