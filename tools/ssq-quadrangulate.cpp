@@ -24,10 +24,6 @@ int main(int argc, char** argv) {
                   "Preferred d × d quads per patch: the face target divided by d² gives the patch count")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
-  app->add_option("--refinements", options.max_refinements,
-                  "Refinements by anti-cancellation (§5.2.3) ssq-relax may try on the best candidate when none gives a valid mesh")
-      ->check(CLI::Range(0, 1000))
-      ->capture_default_str();
   app->add_flag("--require-valid", options.require_valid,
                "Exit 1 and write nothing unless some candidate gives a valid quad mesh (see ssq-quality)");
   app->add_option("--coarse-vertices", options.coarse_vertices, "Size of the band-search approximation (§3.2)")

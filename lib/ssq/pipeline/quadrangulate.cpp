@@ -129,7 +129,6 @@ class Runner {
 struct Attempt {
   std::string param, quads, quality_file;
   io::Json candidate, quality;
-  std::size_t rank = 0;            // in ssq-select's ranking
   std::size_t failed_checks = 0;  // 0: valid
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
   long defects = 0;                // flipped faces + inverted corners
@@ -154,7 +153,7 @@ struct CandidateRun {
 
 struct CandidateContext {
   std::string input, eigs, extension;
-  int target_faces = 0, threads = 0, max_refinements = 0;
+  int target_faces = 0, threads = 0;
 };
 
 // Rebuilds ranking[r]'s complex as ssq-select built it (ranking[0] is the
@@ -183,10 +182,9 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     }
     const std::string number = std::to_string(tag);
     Attempt attempt{run.file("param." + number + ".json"), run.file("quads." + number + context.extension),
-                    run.file("quality." + number + ".json"), candidate, {}, r};
+                    run.file("quality." + number + ".json"), candidate, {}};
     const StageRun relax = step("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
-                                {input, complex_file, "--best-effort", "--max-refinements",
-                                 std::to_string(context.max_refinements), "-o", attempt.param});
+                                {input, complex_file, "--best-effort", "--max-refinements", "0", "-o", attempt.param});
     if (relax.status == 1) return out;  // numerical trouble with this complex: try the others
     run.require_success(relax);
     const io::Json relaxed = io::read_document(attempt.param, "param");
@@ -349,8 +347,8 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   std::vector<std::size_t> relaxed;
   for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
     if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
-  CandidateContext context{input, eigs, fs::path(options.output).extension().string(), report.target_faces,
-                           options.threads, 0};
+  const CandidateContext context{input, eigs, fs::path(options.output).extension().string(), report.target_faces,
+                                 options.threads};
   const std::size_t batch = std::max<std::size_t>(
       1, options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
   std::optional<Attempt> best;
@@ -372,17 +370,6 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
       ++tried;
       if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;
     }
-  }
-  // No valid result: the best candidate's relaxation left folds or merged
-  // arcs, which is what refinement by anti-cancellation (§5.2.3) is for; it
-  // costs a relaxation per refinement, so only this one candidate gets it.
-  if (best && best->failed_checks > 0 && !best->bijective && options.max_refinements > 0) {
-    context.max_refinements = options.max_refinements;
-    const CandidateRun refined =
-        evaluate_candidate(run, context, ranking[best->rank], best->rank, static_cast<int>(relaxed.size() + 1));
-    for (const StageRun& stage : refined.stages) run.record(stage);
-    if (refined.error) std::rethrow_exception(refined.error);
-    if (refined.attempt && refined.attempt->better_than(*best)) best = refined.attempt;
   }
   if (!best)
     throw StageFailed("no candidate could be relaxed (ssq-relax exited with status 1 on each of " +

@@ -26,7 +26,6 @@ struct QuadrangulateOptions {
   int band_pairs = 81;                 // eigenpairs on the coarse mesh (constant + 80)
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
   int threads = 0;                     // for ssq-select and ssq-quality, and candidates relaxed at once; 0: all cores
-  int max_refinements = 4;             // ssq-relax --max-refinements for the best candidate when none is valid (§5.2.3)
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
