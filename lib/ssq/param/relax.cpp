@@ -164,6 +164,7 @@ struct Snapshot {
   Distortion distortion;
   int merged = 0;
   std::vector<std::vector<int>> arcs;  // separated at the nodes
+  bool converged = false;              // its relaxation stopped because nothing improved
 
   // Fewer flipped triangles, then fewer merged arc edges, then lower distortion.
   bool better_than(const Snapshot& other) const {
@@ -175,9 +176,10 @@ struct Snapshot {
 };
 
 // Solve, swap, relocate (§5.2.1–5.2.2) until nothing improves; appends the
-// iterations to `log` and returns the best parameterization seen.
+// iterations to `log` and returns the best parameterization seen (converged
+// unless the iteration limit stopped it).
 Snapshot relax_complex(Atlas& atlas, const EdgeWeights& weights, ParamSolver& solver, const RelaxOptions& options,
-                       std::vector<IterationRecord>& log, bool& converged) {
+                       std::vector<IterationRecord>& log) {
   const TriMesh& mesh = atlas.mesh();
   Snapshot best;
   int stale = 0;  // iterations since the last improvement
@@ -193,7 +195,7 @@ Snapshot relax_complex(Atlas& atlas, const EdgeWeights& weights, ParamSolver& so
     const FaceCharts charts = face_charts(atlas);
     const ChartLocator locator(mesh, charts, side_gluings(atlas));
     const auto traced = trace_arcs(atlas, locator);
-    Snapshot now{nullptr, record.distortion, 0, traced};
+    Snapshot now{nullptr, record.distortion, 0, traced, false};
     separate_at_nodes(atlas, now.arcs);
     now.merged = record.merged_edges = count_merged_edges(mesh, now.arcs);
     const bool improved = now.better_than(best);
@@ -213,7 +215,7 @@ Snapshot relax_complex(Atlas& atlas, const EdgeWeights& weights, ParamSolver& so
     // (a node sliding along merged paths): stop after a few iterations
     // without improvement, keeping the best parameterization seen.
     if (stale >= kPatience || record.relocations == 0) {
-      converged = true;
+      best.converged = true;
       break;
     }
   }
@@ -282,8 +284,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   for (int attempt = 0;; ++attempt) {
     const complex::Complex relaxing = atlas->complex();  // before relaxation moves its nodes
     const int relaxing_defects = atlas->chart_defects();
-    result.converged = false;
-    Snapshot reached = relax_complex(*atlas, weights, solver, options, result.iterations, result.converged);
+    Snapshot reached = relax_complex(*atlas, weights, solver, options, result.iterations);
     if (reached.better_than(best)) {
       if (attempt > 0) {
         best_base = relaxing;
@@ -306,6 +307,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     log::info("refinement: " + std::to_string(atlas->num_patches()) + " patches");
   }
   result.relaxed = complex_of(best);
+  result.converged = best.converged;
   result.atlas = std::move(best.atlas);
   result.distortion = best.distortion;
   result.merged_edges = best.merged;

@@ -61,7 +61,7 @@ struct RelaxResult {
   int merged_edges = 0;                    // of the re-traced arcs
   int mean_value_vertices = 0;
   int chart_defects = 0;                   // Atlas::chart_defects() of the input complex
-  bool converged = false;                  // the last relaxation stopped because nothing improved
+  bool converged = false;                  // the returned one's relaxation stopped because nothing improved
   int refinements = 0;                     // anti-cancellations performed
   int unknowns = 0;
 };
