@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
                            std::to_string(result.chart_defects) + " chart defects" +
                            (result.converged ? "" : ", iteration limit reached") +
                            "); nothing written; --best-effort writes it anyway");
-    const io::Json header = io::document_header(
-        "param", 1, "ssq-relax", {{"max_iterations", options.max_iterations},
-                                                {"relocation", options.relocate},
-                                                {"max_refinements", options.max_refinements}});
+    const io::Json header = io::document_header("param", 1, "ssq-relax",
+                                                {{"max_iterations", options.max_iterations},
+                                                 {"relocation", options.relocate},
+                                                 {"max_refinements", options.max_refinements}});
     const io::Json source = {{"mesh", io::display_name(mesh_path)}, {"complex", io::display_name(complex_path)}};
     io::write_document(output, param::to_json(mesh, result, header, source));
   });

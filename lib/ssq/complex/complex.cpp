@@ -189,6 +189,17 @@ void validate_complex(const mesh::TriMesh& mesh, const Complex& c, const std::st
   }
 }
 
+Patch starting_at_min(const Complex& c, const Patch& p) {
+  int k = 0;
+  while (k < 4 && c.nodes[p.nodes[k]].type != NodeType::Min) ++k;
+  Patch r;
+  for (int i = 0; i < 4; ++i) {
+    r.nodes[i] = p.nodes[(k + i) % 4];
+    r.arcs[i] = p.arcs[(k + i) % 4];
+  }
+  return r;
+}
+
 std::vector<std::array<int, 2>> arc_patches(const Complex& c) {
   std::vector<std::array<int, 2>> sides(c.arcs.size(), {{-1, -1}});
   for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)

@@ -78,6 +78,10 @@ struct Complex {
   std::vector<int> node_valences() const;
 };
 
+// `p` rotated to start at its minimum corner ([m, s1, M, s2] in a primal
+// complex; the first minimum in a dual one). Same patch, same orientation.
+Patch starting_at_min(const Complex& c, const Patch& p);
+
 // The two patches beside each arc: [0] uses it from nodes[0] to nodes[1]
 // (the patch on its left), [1] the other way (on its right).
 // \pre validate_complex holds.

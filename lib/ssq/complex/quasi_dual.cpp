@@ -14,18 +14,6 @@
 namespace ssq::complex {
 namespace {
 
-// Patch rotated to start at its minimum: [m, s1, M, s2].
-Patch starting_at_min(const Complex& c, const Patch& p) {
-  int k = 0;
-  while (k < 4 && c.nodes[p.nodes[k]].type != NodeType::Min) ++k;
-  Patch r;
-  for (int i = 0; i < 4; ++i) {
-    r.nodes[i] = p.nodes[(k + i) % 4];
-    r.arcs[i] = p.arcs[(k + i) % 4];
-  }
-  return r;
-}
-
 // The dual patches are the regions of the surface cut along the diagonals.
 // Corners (halfedge h = the corner at tail(h) in face(h)) are joined inside
 // their face and across every edge that is on no diagonal; a region holding

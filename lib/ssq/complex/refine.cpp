@@ -64,16 +64,8 @@ Arc make_arc(const Complex& c, int a, int b, std::vector<int> path) {
 }
 
 Patch make_patch(const Complex& c, std::array<int, 4> nodes, std::array<int, 4> arcs) {
-  // Primal patches start at their minimum (complex.h).
-  int k = 0;
-  if (c.kind == ComplexKind::Primal)
-    while (k < 3 && c.nodes[nodes[k]].type != NodeType::Min) ++k;
-  Patch p;
-  for (int i = 0; i < 4; ++i) {
-    p.nodes[i] = nodes[(k + i) % 4];
-    p.arcs[i] = arcs[(k + i) % 4];
-  }
-  return p;
+  const Patch p{nodes, arcs};
+  return c.kind == ComplexKind::Primal ? starting_at_min(c, p) : p;  // primal patches start at their minimum
 }
 
 }  // namespace

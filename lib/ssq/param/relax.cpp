@@ -230,16 +230,14 @@ complex::Complex complex_of(const Snapshot& s) {
   return c;
 }
 
-// §5.2.3: one refinement by anti-cancellation. The re-traced arcs of a
-// relaxed complex are snapped to mesh edges independently and need not fit
-// its patches, so the split is made on the complex the relaxation started
-// from (whose arcs do), at a node whose arcs still merge after relaxation:
-// the node with the longest merged stretch first, there its longest merged
-// stretch in `base`; then any stretch of `base`, longest first. Of the
-// splits that chart without more defects than `base`, the one after `skip`
-// others is returned with its atlas; nothing when there is none.
-std::unique_ptr<Atlas> refine(const TriMesh& mesh, const complex::Complex& base, int base_defects,
-                              const Snapshot& relaxed, int skip) {
+// §5.2.3: the stretches at which to try a refinement by anti-cancellation,
+// in order. The re-traced arcs of a relaxed complex are snapped to mesh
+// edges independently and need not fit its patches, so the split is made on
+// the complex the relaxation started from (whose arcs do), at a node whose
+// arcs still merge after relaxation: the node with the longest merged
+// stretch first, there its longest merged stretch in `base`; then any
+// stretch of `base`, longest first.
+std::vector<complex::MergedStretch> refinement_candidates(const complex::Complex& base, const Snapshot& relaxed) {
   // The longest stretch left at each node after relaxation (3 vertices at least to count).
   std::vector<std::size_t> pressure(base.nodes.size(), 0);
   for (const auto& stretch : complex::merged_stretches(complex_of(relaxed), relaxed.arcs))
@@ -247,21 +245,26 @@ std::unique_ptr<Atlas> refine(const TriMesh& mesh, const complex::Complex& base,
   std::vector<std::vector<int>> base_paths;
   for (const auto& arc : base.arcs) base_paths.push_back(arc.path);
   // Sort key: (pressure at the node, length of the stretch in `base`).
-  std::vector<std::pair<std::pair<std::size_t, std::size_t>, complex::MergedStretch>> candidates;
+  std::vector<std::pair<std::pair<std::size_t, std::size_t>, complex::MergedStretch>> keyed;
   for (auto& stretch : complex::merged_stretches(base, base_paths))
-    if (stretch.path.size() >= 3)
-      candidates.push_back({{pressure[stretch.node], stretch.path.size()}, std::move(stretch)});
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& candidate : candidates) {
-    std::optional<complex::Complex> refined = complex::split_at_branch(mesh, base, candidate.second);
-    if (!refined) continue;
-    try {
-      complex::validate_complex(mesh, *refined, "refined complex");
-      auto atlas = std::make_unique<Atlas>(mesh, *refined, "refined complex", false);
-      if (atlas->chart_defects() <= base_defects && skip-- == 0) return atlas;
-    } catch (const InputError&) {
-    }
+    if (stretch.path.size() >= 3) keyed.push_back({{pressure[stretch.node], stretch.path.size()}, std::move(stretch)});
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<complex::MergedStretch> out;
+  for (auto& entry : keyed) out.push_back(std::move(entry.second));
+  return out;
+}
+
+// The atlas of `base` split at `stretch`, if the split is possible, gives a
+// valid complex and charts with at most `base_defects` defects.
+std::unique_ptr<Atlas> chart_split(const TriMesh& mesh, const complex::Complex& base, int base_defects,
+                                   const complex::MergedStretch& stretch) {
+  std::optional<complex::Complex> refined = complex::split_at_branch(mesh, base, stretch);
+  if (!refined) return nullptr;
+  try {
+    complex::validate_complex(mesh, *refined, "refined complex");
+    auto atlas = std::make_unique<Atlas>(mesh, *refined, "refined complex", false);
+    if (atlas->chart_defects() <= base_defects) return atlas;
+  } catch (const InputError&) {
   }
   return nullptr;
 }
@@ -280,7 +283,9 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   // refinement that does not is undone and the next candidate tried.
   Snapshot best;
   complex::Complex best_base = complex;
-  int best_defects = result.chart_defects, tried = 0;
+  int best_defects = result.chart_defects, tried = 0;  // tried: refinements undone in a row
+  std::vector<complex::MergedStretch> candidates;  // refinements of best_base, in order
+  std::size_t next = 0;                            // the first not tried yet
   for (int attempt = 0;; ++attempt) {
     const complex::Complex relaxing = atlas->complex();  // before relaxation moves its nodes
     const int relaxing_defects = atlas->chart_defects();
@@ -294,6 +299,8 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
         log::info("refinement kept: " + std::to_string(best_base.patches.size()) + " patches");
       }
       best = std::move(reached);
+      candidates = refinement_candidates(best_base, best);
+      next = 0;
       tried = 0;
     } else {
       ++tried;
@@ -302,7 +309,8 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     if ((best.merged == 0 && best.distortion.flipped == 0) || attempt == options.max_refinements ||
         tried == kUndoneLimit)
       break;
-    atlas = refine(mesh, best_base, best_defects, best, tried);
+    atlas = nullptr;
+    while (!atlas && next < candidates.size()) atlas = chart_split(mesh, best_base, best_defects, candidates[next++]);
     if (!atlas) break;
     log::info("refinement: " + std::to_string(atlas->num_patches()) + " patches");
   }

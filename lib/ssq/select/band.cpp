@@ -1,9 +1,9 @@
 #include "ssq/select/band.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/util/errors.h"
