@@ -1,4 +1,5 @@
 // ssq-remesh: mesh + parameterization → quadrilateral mesh, N×N quads per patch (§5.3).
+#include <cstdio>
 #include <optional>
 
 #include "cli.h"
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
-  int smooth_sweeps = 10;
+  int smooth_sweeps = 10, fair_sweeps = 5;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -33,6 +34,11 @@ int main(int argc, char** argv) {
   app->add_flag("--ascii", ascii, "Write PLY as ASCII");
   app->add_option("--smooth", smooth_sweeps,
                   "Sweeps of tangential smoothing near inverted corners and flipped faces, on the input surface (0: the §5.3 samples as they are)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app->add_option("--fair", fair_sweeps,
+                  "Sweeps of fairing: every vertex moved on the input surface to bring corner angles nearer 90 degrees, "
+                  "the quads no further from the input (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   app->add_flag("--patch-ids", patch_ids, "Write each quad's patch (PLY face property label, OBJ groups patch_<id>)");
@@ -61,6 +67,13 @@ int main(int argc, char** argv) {
       if (s.defects_before > 0)
         log::info("smoothing near inverted corners and flipped faces: " + std::to_string(s.defects_before) + " -> " +
                   std::to_string(s.defects_after) + " (" + std::to_string(s.moves) + " vertex moves)");
+    }
+    if (fair_sweeps > 0) {
+      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fair_sweeps);
+      char line[160];
+      std::snprintf(line, sizeof line, "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
+                    f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);
+      log::info(line);
     }
     io::MeshAttributes attributes;
     if (patch_ids) attributes.face_label = result.face_patch;

@@ -9,9 +9,10 @@
 # must give a valid quad mesh (all quads, watertight, manifold, oriented,
 # genus 0, no flipped or inverted quad), a mean angle within 1 degree of 90,
 # a Hausdorff distance at most 1 % of the bounding-box diagonal and
-# extraordinary vertices exactly at the irregular nodes; the quasi-dual
-# complexes of eigenvectors 16 and 32 (columns 15 and 31) also an angle sigma
-# of at most 10 degrees (the primal one of eigenvector 32 reaches 10.8).
+# extraordinary vertices exactly at the irregular nodes, and an angle sigma of
+# at most 10 degrees (the primal complex of eigenvector 32, column 31,
+# reaches 10.8 without ssq-remesh's fairing, 8.7 with it). Fairing must lower
+# sigma and keep the Hausdorff distance.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -25,11 +26,14 @@ for case in d15 d31 p31; do
     fail "ssq-relax on the ellipsoid's $case complex: $(cat "$kind.err")"
   ssq-remesh -q ellipsoid.obj "$kind.param.json" -d 8 -o "$kind.quad.obj"
   ssq-quality ellipsoid.obj "$kind.quad.obj" --json >"$kind.quality.json"
+  ssq-remesh -q ellipsoid.obj "$kind.param.json" -d 8 --fair 0 -o "$kind.unfaired.obj"
+  ssq-quality ellipsoid.obj "$kind.unfaired.obj" --json >"$kind.unfaired.json"
   python3 - "$kind" "$column" <<'PY' || fail "ellipsoid $case: quality targets missed"
 import json, sys
 kind, column = sys.argv[1], sys.argv[2]
 label = "ellipsoid %s %s" % ("primal" if kind == "p" else "dual", column)
 q = json.load(open(kind + ".quality.json"))
+unfaired = json.load(open(kind + ".unfaired.json"))
 complex_ = json.load(open(kind + ".param.json"))["complex"]
 corners = {}
 for patch in complex_["patches"]:
@@ -41,14 +45,22 @@ if not q["valid"]:
     problems.append("not valid: " + ", ".join(q["failures"]))
 if abs(q["angles"]["mean"] - 90) > 1:
     problems.append("angle mean %.2f" % q["angles"]["mean"])
-if kind == "d" and q["angles"]["sigma"] > 10:
+if q["angles"]["sigma"] > 10:
     problems.append("angle sigma %.2f" % q["angles"]["sigma"])
 if q["distance"]["hausdorff_relative"] > 0.01:
     problems.append("Hausdorff %.4f of the diagonal" % q["distance"]["hausdorff_relative"])
+# Fairing (on by default) lowers the angle spread and keeps the distance to the input.
+if not unfaired["valid"]:
+    problems.append("not valid without fairing: " + ", ".join(unfaired["failures"]))
+if q["angles"]["sigma"] >= unfaired["angles"]["sigma"]:
+    problems.append("fairing did not lower angle sigma (%.2f -> %.2f)" % (unfaired["angles"]["sigma"], q["angles"]["sigma"]))
+if q["distance"]["hausdorff_relative"] > unfaired["distance"]["hausdorff_relative"] * 1.02 + 1e-6:
+    problems.append("fairing raised the Hausdorff distance (%.5f -> %.5f)" % (
+        unfaired["distance"]["hausdorff_relative"], q["distance"]["hausdorff_relative"]))
 if q["valence"]["extraordinary"] != irregular:
     problems.append("%d extraordinary vertices, %d irregular nodes" % (q["valence"]["extraordinary"], irregular))
-print("%s: %d patches, angle %.2f +- %.2f deg, Hausdorff %.4f, %d extraordinary" % (
-    label, len(complex_["patches"]), q["angles"]["mean"], q["angles"]["sigma"],
+print("%s: %d patches, angle %.2f +- %.2f deg (unfaired +- %.2f), Hausdorff %.4f, %d extraordinary" % (
+    label, len(complex_["patches"]), q["angles"]["mean"], q["angles"]["sigma"], unfaired["angles"]["sigma"],
     q["distance"]["hausdorff_relative"], q["valence"]["extraordinary"]))
 for p in problems:
     print("%s: %s" % (label, p))

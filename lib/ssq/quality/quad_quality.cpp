@@ -119,30 +119,27 @@ std::vector<std::string> QualityReport::failures() const {
   return out;
 }
 
+std::vector<std::array<int, 3>> split_face(const mesh::Vertices& V, const std::vector<int>& face) {
+  if (face.size() == 4) {
+    const double d02 = (row(V, face[0]) - row(V, face[2])).squaredNorm();
+    const double d13 = (row(V, face[1]) - row(V, face[3])).squaredNorm();
+    if (d02 <= d13) return {{face[0], face[1], face[2]}, {face[0], face[2], face[3]}};
+    return {{face[1], face[2], face[3]}, {face[1], face[3], face[0]}};
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (std::size_t k = 1; k + 1 < face.size(); ++k) triangles.push_back({face[0], face[k], face[k + 1]});
+  return triangles;
+}
+
 Triangulation split_faces(const mesh::PolygonSoup& soup) {
   Triangulation t;
   t.triangles.reserve(2 * soup.faces.size());
   t.face_of_triangle.reserve(2 * soup.faces.size());
-  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
-    const auto& face = soup.faces[f];
-    auto emit = [&](int a, int b, int c) {
-      t.triangles.push_back({face[a], face[b], face[c]});
+  for (std::size_t f = 0; f < soup.faces.size(); ++f)
+    for (const auto& triangle : split_face(soup.V, soup.faces[f])) {
+      t.triangles.push_back(triangle);
       t.face_of_triangle.push_back(static_cast<int>(f));
-    };
-    if (face.size() == 4) {
-      const double d02 = (row(soup.V, face[0]) - row(soup.V, face[2])).squaredNorm();
-      const double d13 = (row(soup.V, face[1]) - row(soup.V, face[3])).squaredNorm();
-      if (d02 <= d13) {
-        emit(0, 1, 2);
-        emit(0, 2, 3);
-      } else {
-        emit(1, 2, 3);
-        emit(1, 3, 0);
-      }
-    } else {
-      for (std::size_t k = 1; k + 1 < face.size(); ++k) emit(0, static_cast<int>(k), static_cast<int>(k + 1));
     }
-  }
   return t;
 }
 

@@ -109,6 +109,7 @@ struct Triangulation {
   std::vector<int> face_of_triangle;
 };
 Triangulation split_faces(const mesh::PolygonSoup& soup);
+std::vector<std::array<int, 3>> split_face(const mesh::Vertices& V, const std::vector<int>& face);
 
 // \pre check_polygon_soup(quad) passes; input has at least one face.
 QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSoup& quad,

@@ -10,7 +10,8 @@
 // normal), with the genus and components of the complex's surface, and only
 // nodes can be extraordinary (valence = number of patch corners at the node).
 // Element quality is what the parameterization decides (smooth_on_surface.h
-// then repairs inverted corners without changing connectivity).
+// then repairs inverted corners and fairs the angles without changing
+// connectivity or moving the quads further from the input).
 #include <vector>
 
 #include "ssq/complex/complex.h"

@@ -1,9 +1,11 @@
 #include "ssq/remesh/smooth_on_surface.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
+#include "ssq/quality/quad_quality.h"
 #include "ssq/quality/surface_projector.h"
 
 namespace ssq::remesh {
@@ -12,63 +14,238 @@ namespace {
 // A move may lower the worst corner of the quads around a vertex to this
 // scaled Jacobian (corner angles between 30° and 150°), not further.
 constexpr double kAcceptableJacobian = 0.5;
-// Vertices this many edges from a defective quad are moved.
+// Vertices this many edges from a defective quad are moved by the repair.
 constexpr int kRadius = 2;
+constexpr double kRightAngle = 1.5707963267948966;
+constexpr double kDegrees = 57.29577951308232;
+// Fairing may bring a quad or an input point this far from the other surface,
+// as a fraction of the mean length of the edges at the vertex it moves (but
+// never further than the furthest one was before fairing).
+constexpr double kFairingTolerance = 0.2;
 
+// What a vertex move changes in the quads around it.
 struct LocalShape {
-  int defects = 0;
-  double worst = std::numeric_limits<double>::infinity();
+  int defects = 0;                                          // inverted corners + flipped faces
+  double worst = std::numeric_limits<double>::infinity();   // smallest corner scaled Jacobian
+  double angle_energy = 0;                                  // Σ (corner angle − 90°)², radians²
+};
+
+// A quad mesh lying on a triangle surface, its vertices movable on it.
+class QuadsOnSurface {
+ public:
+  QuadsOnSurface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads)
+      : quads_(quads), projector_(surface), neighbours_(quads.V.rows()), incident_(quads.V.rows()) {
+    const int nv = static_cast<int>(quads.V.rows());
+    for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) {
+      const auto& face = quads.faces[f];
+      for (std::size_t k = 0; k < face.size(); ++k) {
+        incident_[face[k]].push_back(f);
+        const int a = face[k], b = face[(k + 1) % face.size()];
+        neighbours_[a].push_back(b);
+        neighbours_[b].push_back(a);
+      }
+    }
+    for (auto& list : neighbours_) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    normal_.assign(nv, Eigen::Vector3d::Zero());
+    for (int v = 0; v < nv; ++v)
+      if (!incident_[v].empty()) normal_[v] = projector_.normal_at(projector_.closest_point(position(v)));
+  }
+
+  int vertices() const { return static_cast<int>(quads_.V.rows()); }
+  const std::vector<int>& neighbours(int v) const { return neighbours_[v]; }
+  const std::vector<int>& incident(int v) const { return incident_[v]; }
+  Eigen::Vector3d position(int v) const { return quads_.V.row(v).transpose(); }
+
+  // Candidate moves of v within its tangent plane: the smoothing step towards
+  // the mean of its neighbours, shorter and longer ones, and half way towards
+  // each neighbour (which can untangle a fold or straighten a corner the mean cannot).
+  std::vector<Eigen::Vector3d> candidate_moves(int v, double step) const {
+    const Eigen::Vector3d p = position(v);
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    for (int w : neighbours_[v]) target += position(w);
+    target /= static_cast<double>(neighbours_[v].size());
+    const Eigen::Vector3d n = normal_[v];
+    auto tangential = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(d - d.dot(n) * n); };
+    const Eigen::Vector3d d = tangential(target - p);
+    std::vector<Eigen::Vector3d> moves = {step * d, d, 0.25 * d};
+    for (int w : neighbours_[v]) moves.push_back(0.5 * tangential(position(w) - p));
+    return moves;
+  }
+
+  // Puts v at the surface point nearest p + move.
+  void move(int v, const Eigen::Vector3d& p, const Eigen::Vector3d& move) {
+    const quality::ClosestPoint moved = projector_.closest_point(p + move);
+    quads_.V.row(v) = moved.point.transpose();
+    normal_[v] = projector_.normal_at(moved);
+  }
+  void place(int v, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
+    quads_.V.row(v) = point.transpose();
+    normal_[v] = normal;
+  }
+  const Eigen::Vector3d& normal(int v) const { return normal_[v]; }
+
+  // Inverted corners (scaled Jacobian against the surface normal ≤ 0) and
+  // flipped faces (as ssq-quality decides them) among `faces`, their worst
+  // corner and angle energy.
+  double mean_edge(int v) const {
+    double sum = 0;
+    for (int w : neighbours_[v]) sum += (position(w) - position(v)).norm();
+    return neighbours_[v].empty() ? 0.0 : sum / static_cast<double>(neighbours_[v].size());
+  }
+
+  // Lists every vertex of the input under the quad nearest to it, the quad
+  // that answers for it in closeness().
+  void assign_surface_vertices(const mesh::TriMesh& surface) {
+    const quality::Triangulation split = quality::split_faces(quads_);
+    const quality::TriangleBvh bvh(quads_.V, split.triangles);
+    assigned_.assign(quads_.faces.size(), {});
+    auto assign = [&](const Eigen::Vector3d& q) {
+      assigned_[split.face_of_triangle[bvh.closest_point(q).triangle]].push_back(q);
+    };
+    for (int i = 0; i < surface.num_vertices(); ++i) assign(surface.position(i));
+    for (int f = 0; f < surface.num_faces(); ++f)
+      assign((surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) + surface.position(surface.F()(f, 2))) / 3.0);
+  }
+
+  // The largest distance closeness() measures anywhere on the mesh; caches
+  // every quad's chord distance for remember().
+  double largest_deviation() {
+    double largest = 0;
+    chord_.resize(quads_.faces.size());
+    for (int f = 0; f < static_cast<int>(quads_.faces.size()); ++f) {
+      chord_[f] = chord_of(f);
+      largest = std::max(largest, chord_[f]);
+      for (const Eigen::Vector3d& q : assigned_[f]) largest = std::max(largest, distance_to_quad(q, f));
+    }
+    return largest;
+  }
+
+  // How close the quads around v are to the surface, both ways: per incident
+  // quad the largest distance of its centroid and edge midpoints from the
+  // surface; per input vertex assigned to one of them its distance to the
+  // nearest of them (and which that is).
+  struct Closeness {
+    std::vector<double> chord;
+    std::vector<double> input;
+    std::vector<int> nearest;  // index into incident(v)
+  };
+  Closeness closeness(int v) const {
+    Closeness c;
+    const std::vector<int>& faces = incident_[v];
+    for (int f : faces) c.chord.push_back(chord_of(f));
+    for (int f : faces)
+      for (const Eigen::Vector3d& q : assigned_[f]) {
+        double nearest = std::numeric_limits<double>::infinity();
+        int which = 0;
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+          const double d = distance_to_quad(q, faces[i]);
+          if (d < nearest) nearest = d, which = static_cast<int>(i);
+        }
+        c.input.push_back(nearest);
+        c.nearest.push_back(which);
+      }
+    return c;
+  }
+  // Whether no quad and no input vertex is further from the other surface
+  // than before, or than `tolerance`. An input vertex's distance before is to
+  // the quad it is assigned to: it bounds its distance to the whole quad
+  // mesh, and no move can raise that bound above `tolerance` unnoticed.
+  bool no_further(int v, const Closeness& after, double tolerance) const {
+    const std::vector<int>& faces = incident_[v];
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      if (after.chord[i] > std::max(chord_before_[i], tolerance)) return false;
+    std::size_t j = 0;
+    for (int f : faces)
+      for (std::size_t a = 0; a < assigned_[f].size(); ++a, ++j)
+        if (after.input[j] > std::max(input_before_[j], tolerance)) return false;
+    return true;
+  }
+  // Records the state around v that a move will be judged against.
+  void remember(int v) {
+    chord_before_.clear();
+    for (int f : incident_[v]) chord_before_.push_back(chord_[f]);
+    input_before_.clear();
+    for (int f : incident_[v])
+      for (const Eigen::Vector3d& q : assigned_[f]) input_before_.push_back(distance_to_quad(q, f));
+  }
+  // After a kept move: every input vertex around v answers to its nearest quad.
+  void reassign(int v, const Closeness& kept) {
+    const std::vector<int>& faces = incident_[v];
+    std::vector<std::vector<Eigen::Vector3d>> moved(faces.size());
+    std::size_t j = 0;
+    for (int f : faces)
+      for (const Eigen::Vector3d& q : assigned_[f]) moved[kept.nearest[j++]].push_back(q);
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      assigned_[faces[i]] = std::move(moved[i]);
+      chord_[faces[i]] = kept.chord[i];
+    }
+  }
+
+  LocalShape shape_of(const std::vector<int>& faces) const {
+    LocalShape s;
+    for (int f : faces) {
+      const auto& face = quads_.faces[f];
+      const std::size_t n = face.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Vector3d p = position(face[k]);
+        const Eigen::Vector3d e1 = position(face[(k + 1) % n]) - p, e2 = position(face[(k + n - 1) % n]) - p;
+        const Eigen::Vector3d cross = e1.cross(e2);
+        const double lengths = e1.norm() * e2.norm();
+        const double jacobian = lengths > 0 ? cross.dot(normal_[face[k]]) / lengths : 0.0;
+        s.defects += jacobian <= 0;
+        s.worst = std::min(s.worst, jacobian);
+        const double deviation = std::atan2(cross.norm(), e1.dot(e2)) - kRightAngle;
+        s.angle_energy += deviation * deviation;
+      }
+      s.defects += projector_.opposes(quads_.V, face);
+    }
+    return s;
+  }
+
+ private:
+  double distance_to_surface(const Eigen::Vector3d& p) const { return (projector_.closest_point(p).point - p).norm(); }
+  // The largest distance from the surface of quad f's edge midpoints and of
+  // the midpoints and centroids of the triangles ssq-quality cuts it into.
+  double chord_of(int f) const {
+    const auto& face = quads_.faces[f];
+    double chord = 0;
+    for (std::size_t k = 0; k < face.size(); ++k)
+      chord = std::max(chord, distance_to_surface(0.5 * (position(face[k]) + position(face[(k + 1) % face.size()]))));
+    for (const auto& t : quality::split_face(quads_.V, face)) {
+      chord = std::max(chord, distance_to_surface((position(t[0]) + position(t[1]) + position(t[2])) / 3.0));
+      chord = std::max(chord, distance_to_surface(0.5 * (position(t[0]) + position(t[2]))));
+    }
+    return chord;
+  }
+  double distance_to_quad(const Eigen::Vector3d& q, int f) const {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& t : quality::split_face(quads_.V, quads_.faces[f]))
+      nearest = std::min(nearest,
+                         quality::closest_point_on_triangle(q, position(t[0]), position(t[1]), position(t[2])).squared_distance);
+    return std::sqrt(nearest);
+  }
+
+  mesh::PolygonSoup& quads_;
+  const quality::SurfaceProjector projector_;
+  std::vector<std::vector<int>> neighbours_, incident_;
+  std::vector<Eigen::Vector3d> normal_;
+  std::vector<std::vector<Eigen::Vector3d>> assigned_;  // per quad, see assign_surface_vertices
+  std::vector<double> chord_;                            // per quad, see largest_deviation()
+  std::vector<double> chord_before_, input_before_;     // see remember()
 };
 
 }  // namespace
 
 SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, double step) {
   SmoothingResult result;
-  const int nv = static_cast<int>(quads.V.rows());
-  std::vector<std::vector<int>> neighbours(nv), incident(nv);
-  for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) {
-    const auto& face = quads.faces[f];
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      incident[face[k]].push_back(f);
-      const int a = face[k], b = face[(k + 1) % face.size()];
-      neighbours[a].push_back(b);
-      neighbours[b].push_back(a);
-    }
-  }
-  for (auto& list : neighbours) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-
-  const quality::SurfaceProjector projector(surface);
-  auto position = [&](int v) -> Eigen::Vector3d { return quads.V.row(v).transpose(); };
-  std::vector<Eigen::Vector3d> normal(nv, Eigen::Vector3d::Zero());
-  for (int v = 0; v < nv; ++v)
-    if (!incident[v].empty()) normal[v] = projector.normal_at(projector.closest_point(position(v)));
-
-  auto corner_jacobian = [&](const std::vector<int>& face, std::size_t k) {
-    const std::size_t n = face.size();
-    const Eigen::Vector3d p = position(face[k]);
-    const Eigen::Vector3d e1 = position(face[(k + 1) % n]) - p, e2 = position(face[(k + n - 1) % n]) - p;
-    const double lengths = e1.norm() * e2.norm();
-    return lengths > 0 ? e1.cross(e2).dot(normal[face[k]]) / lengths : 0.0;
-  };
-  // Inverted corners and flipped faces among `faces`, and their worst corner.
-  auto shape_of = [&](const std::vector<int>& faces) {
-    LocalShape s;
-    for (int f : faces) {
-      for (std::size_t k = 0; k < quads.faces[f].size(); ++k) {
-        const double j = corner_jacobian(quads.faces[f], k);
-        s.defects += j <= 0;
-        s.worst = std::min(s.worst, j);
-      }
-      s.defects += projector.opposes(quads.V, quads.faces[f]);  // flipped, as ssq-quality decides it
-    }
-    return s;
-  };
+  QuadsOnSurface on(surface, quads);
+  const int nv = on.vertices();
   // Defects per face, kept up to date as vertices move (a move changes only the faces around it).
   std::vector<int> face_defects(quads.faces.size());
-  for (std::size_t f = 0; f < face_defects.size(); ++f) face_defects[f] = shape_of({static_cast<int>(f)}).defects;
+  for (std::size_t f = 0; f < face_defects.size(); ++f) face_defects[f] = on.shape_of({static_cast<int>(f)}).defects;
   auto total_defects = [&] {
     long total = 0;
     for (int d : face_defects) total += d;
@@ -87,7 +264,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
           }
     for (std::size_t i = 0; i < frontier.size(); ++i)
       if (distance[frontier[i]] < kRadius)
-        for (int w : neighbours[frontier[i]])
+        for (int w : on.neighbours(frontier[i]))
           if (distance[w] < 0) {
             distance[w] = distance[frontier[i]] + 1;
             frontier.push_back(w);
@@ -101,47 +278,105 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     const std::vector<int> region = near_defects();
     if (region.empty()) break;
     for (int v : region) {
-      if (neighbours[v].empty()) continue;
-      const Eigen::Vector3d p = position(v);
-      Eigen::Vector3d target = Eigen::Vector3d::Zero();
-      for (int w : neighbours[v]) target += position(w);
-      target /= static_cast<double>(neighbours[v].size());
-      auto tangential = [&](Eigen::Vector3d d) { return Eigen::Vector3d(d - d.dot(normal[v]) * normal[v]); };
-      // Candidate moves: the smoothing step, and shorter or longer ones and
-      // steps towards each neighbour, which can untangle a fold the mean cannot.
-      const Eigen::Vector3d d = tangential(target - p);
-      std::vector<Eigen::Vector3d> moves = {step * d, d, 0.25 * d};
-      for (int w : neighbours[v]) moves.push_back(0.5 * tangential(position(w) - p));
-      const LocalShape before = shape_of(incident[v]);
-      const Eigen::Vector3d old_normal = normal[v];
+      if (on.neighbours(v).empty()) continue;
+      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+      const LocalShape before = on.shape_of(on.incident(v));
       LocalShape best = before;
       Eigen::Vector3d best_point = p, best_normal = old_normal;
       bool found = false;
-      for (const Eigen::Vector3d& move : moves) {
-        const quality::ClosestPoint moved = projector.closest_point(p + move);
-        quads.V.row(v) = moved.point.transpose();
-        normal[v] = projector.normal_at(moved);
-        const LocalShape after = shape_of(incident[v]);
+      for (const Eigen::Vector3d& move : on.candidate_moves(v, step)) {
+        on.move(v, p, move);
+        const LocalShape after = on.shape_of(on.incident(v));
         const bool acceptable = after.defects < before.defects ||
                                 (after.defects == before.defects &&
                                  after.worst >= std::min(before.worst, kAcceptableJacobian));
         // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
         if (acceptable && (!found || after.defects < best.defects)) {
           best = after;
-          best_point = moved.point;
-          best_normal = normal[v];
+          best_point = on.position(v);
+          best_normal = on.normal(v);
           found = true;
         }
         if (found && best.defects == 0) break;
       }
-      quads.V.row(v) = best_point.transpose();
-      normal[v] = best_normal;
+      on.place(v, best_point, best_normal);
       result.moves += found;
       if (found)
-        for (int f : incident[v]) face_defects[f] = shape_of({f}).defects;
+        for (int f : on.incident(v)) face_defects[f] = on.shape_of({f}).defects;
     }
   }
   result.defects_after = total_defects();
+  return result;
+}
+
+FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
+  FairingResult result;
+  QuadsOnSurface on(surface, quads);
+  on.assign_surface_vertices(surface);
+  const int nv = on.vertices();
+  long corners = 0;
+  double energy = 0;
+  for (const auto& face : quads.faces) corners += static_cast<long>(face.size());
+  auto rms_degrees = [&](double e) { return corners > 0 ? std::sqrt(e / static_cast<double>(corners)) * kDegrees : 0.0; };
+  for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) energy += on.shape_of({f}).angle_energy;
+  result.angle_rms_before = rms_degrees(energy);
+
+  const double largest = on.largest_deviation();
+  std::vector<int> active(nv);
+  for (int v = 0; v < nv; ++v) active[v] = v;
+  std::vector<char> queued(nv, 0);
+  for (; result.sweeps < sweeps && !active.empty(); ++result.sweeps) {
+    std::vector<int> next;
+    for (int v : active) {
+      if (on.neighbours(v).empty()) continue;
+      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+      const LocalShape before = on.shape_of(on.incident(v));
+      // The moves that lower the angle energy without a new defect or a worse
+      // corner, lowest energy first; the first of them that keeps the quads
+      // close to the surface is made (closeness costs closest-point queries,
+      // so it is asked last and of as few as possible).
+      std::vector<std::pair<double, Eigen::Vector3d>> improving;
+      for (const Eigen::Vector3d& move : on.candidate_moves(v, 0.5)) {
+        on.move(v, p, move);
+        const LocalShape after = on.shape_of(on.incident(v));
+        if (after.defects <= before.defects && after.worst >= std::min(before.worst, kAcceptableJacobian) &&
+            after.angle_energy < before.angle_energy)
+          improving.emplace_back(after.angle_energy, move);
+      }
+      on.place(v, p, old_normal);
+      if (improving.empty()) continue;
+      std::stable_sort(improving.begin(), improving.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      on.remember(v);
+      const double tolerance = std::min(kFairingTolerance * on.mean_edge(v), largest);
+      bool found = false;
+      for (const auto& [energy_after, move] : improving) {
+        on.move(v, p, move);
+        QuadsOnSurface::Closeness close = on.closeness(v);
+        if (on.no_further(v, close, tolerance)) {
+          on.reassign(v, close);
+          energy += energy_after - before.angle_energy;
+          found = true;
+          break;
+        }
+      }
+      if (!found) {
+        on.place(v, p, old_normal);
+        continue;
+      }
+      ++result.moves;
+      for (int f : on.incident(v))
+        for (int w : quads.faces[f])
+          if (!queued[w]) {
+            queued[w] = 1;
+            next.push_back(w);
+          }
+    }
+    std::sort(next.begin(), next.end());
+    for (int w : next) queued[w] = 0;
+    active = std::move(next);
+  }
+  result.angle_rms_after = rms_degrees(energy);
   return result;
 }
 

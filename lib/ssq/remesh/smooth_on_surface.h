@@ -1,5 +1,6 @@
 #pragma once
-// Tangential smoothing of a quad mesh on the surface it was sampled from.
+// Tangential smoothing of a quad mesh on the surface it was sampled from:
+// repair of inverted corners and flipped faces, then fairing of the angles.
 //
 // The grid samples of §5.3 are only as well placed as the parameterization:
 // around a node whose patch corners open unevenly (a valence-3 node at
@@ -30,5 +31,28 @@ struct SmoothingResult {
 // Deterministic: the sweeps visit vertices in index order.
 SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps,
                                   double step = 0.5);
+
+// Fairing: greedy descent of the corner-angle energy Σ (angle − 90°)² (the
+// quantity whose mean ssq-quality reports as angle σ² when the mean angle is
+// 90°) over every vertex, with the same tangent-plane moves, in index order;
+// later sweeps revisit only the vertices around a moved one. Of the moves
+// that lower the energy around a vertex without a new defect or a corner
+// worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
+// the quads close to the input both ways: no quad's edge midpoints, split
+// diagonal midpoint or triangle centroids (split as ssq-quality splits them)
+// further from the surface, and no input vertex or face centroid (each
+// answering to its nearest quad) further from the quads, than before or
+// than 0.2 × the mean edge length at the vertex — the latter never beyond the
+// furthest such distance before fairing, so the Hausdorff distance ssq-quality
+// measures stays within sampling of what it was. Connectivity is untouched.
+struct FairingResult {
+  long moves = 0;
+  int sweeps = 0;
+  double angle_rms_before = 0;  // root mean square of (corner angle − 90°), degrees, before ...
+  double angle_rms_after = 0;   // ... and after
+};
+
+// \pre as smooth_on_surface. Deterministic.
+FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps);
 
 }  // namespace ssq::remesh

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "quality/quad_fixtures.h"
 #include "ssq/mesh/generate.h"
+#include "ssq/quality/quad_quality.h"
+#include "ssq/quality/surface_projector.h"
 #include "ssq/remesh/smooth_on_surface.h"
 
 using namespace ssq;
@@ -53,4 +56,78 @@ TEST_CASE("smoothing leaves a quad mesh without inverted corners as it is", "[re
   CHECK(result.defects_before == 0);
   CHECK(result.moves == 0);
   CHECK(quads.V == before);
+}
+
+namespace {
+
+// A cube sphere whose vertices are pushed along the sphere by a fixed
+// pseudo-random tangential offset of up to a third of its shortest edge: sheared quads,
+// none inverted, all on the icosphere.
+mesh::PolygonSoup jittered_cube_sphere(const mesh::TriMesh& sphere, int n) {
+  mesh::PolygonSoup quads = test::quad_cube(n, 1.0);
+  const quality::SurfaceProjector projector(sphere);
+  // Each vertex's shortest edge.
+  std::vector<double> shortest(quads.V.rows(), 1e9);
+  for (const auto& f : quads.faces)
+    for (int k = 0; k < 4; ++k) {
+      const double length = (quads.V.row(f[k]) - quads.V.row(f[(k + 1) % 4])).norm();
+      shortest[f[k]] = std::min(shortest[f[k]], length);
+      shortest[f[(k + 1) % 4]] = std::min(shortest[f[(k + 1) % 4]], length);
+    }
+  const mesh::Vertices regular = quads.V;
+  for (int v = 0; v < quads.V.rows(); ++v) {
+    const double edge = shortest[v];
+    const Eigen::Vector3d p = regular.row(v).transpose();
+    const Eigen::Vector3d u = p.unitOrthogonal(), w = p.cross(u).normalized();
+    const double a = std::sin(12.9898 * v) * 43758.5453, b = std::sin(78.233 * v) * 12345.6789;
+    const double da = a - std::floor(a) - 0.5, db = b - std::floor(b) - 0.5;
+    quads.V.row(v) = projector.closest_point(p + (2.0 / 3.0) * edge * (da * u + db * w)).point.transpose();
+  }
+  return quads;
+}
+
+}  // namespace
+
+TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the quads off the surface", "[remesh]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  mesh::PolygonSoup quads = jittered_cube_sphere(sphere, 10);
+  const auto faces = quads.faces;
+  const quality::QualityReport before = quality::measure_quality(sphere, quads);
+  REQUIRE(before.inverted_corners == 0);
+  REQUIRE(before.flipped_faces == 0);
+
+  const remesh::FairingResult result = remesh::fair_on_surface(sphere, quads, 10);
+  const quality::QualityReport after = quality::measure_quality(sphere, quads);
+  INFO("angle sigma " << before.angle_sigma << " -> " << after.angle_sigma << ", Hausdorff " << before.hausdorff
+                      << " -> " << after.hausdorff);
+  CHECK(result.moves > 0);
+  CHECK(result.angle_rms_after < result.angle_rms_before);
+  // The jitter's shear is mostly undone; what stays is the cube sphere's own
+  // 120° corners at its 8 valence-3 vertices and the cube's distortion.
+  CHECK(after.angle_sigma < 0.4 * before.angle_sigma);
+  CHECK(std::abs(after.angle_mean - 90) < 1);
+  CHECK(after.inverted_corners == 0);
+  CHECK(after.flipped_faces == 0);
+  CHECK(quads.faces == faces);
+  // No further from the sphere than before (up to the measure's sampling).
+  CHECK(after.hausdorff <= before.hausdorff * 1.02 + 1e-6);
+  for (int i = 0; i < quads.V.rows(); ++i) {
+    CHECK(quads.V.row(i).norm() <= 1.0 + 1e-9);
+    CHECK(quads.V.row(i).norm() >= 0.995);
+  }
+}
+
+TEST_CASE("fairing is deterministic and stops when no move lowers the angle energy", "[remesh]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(4);
+  mesh::PolygonSoup first = jittered_cube_sphere(sphere, 6), second = first;
+  const remesh::FairingResult a = remesh::fair_on_surface(sphere, first, 1000);
+  const remesh::FairingResult b = remesh::fair_on_surface(sphere, second, 1000);
+  CHECK(first.V == second.V);
+  CHECK(a.sweeps == b.sweeps);
+  CHECK(a.sweeps < 1000);  // converged: a sweep moved nothing
+  // Faired again, nothing moves.
+  const mesh::Vertices faired = first.V;
+  const remesh::FairingResult again = remesh::fair_on_surface(sphere, first, 10);
+  CHECK(again.moves == 0);
+  CHECK(first.V == faired);
 }
