@@ -190,9 +190,11 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     const io::Json relaxed = io::read_document(attempt.param, "param");
     attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
                         relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
+    // Unfaired: fairing keeps validity and the distance to the input, so the
+    // choice is the same without it, and only the chosen mesh is faired.
     run.require_success(step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
-                             {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "-o",
-                              attempt.quads}));
+                             {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
+                              "0", "-o", attempt.quads}));
     run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",
                              {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
                               std::to_string(context.threads)}));
@@ -376,15 +378,20 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
                           std::to_string(tried) + ")" + run.where(),
                       1);
   report.choice = best->candidate;
-  report.valid = best->quality["valid"].get<bool>();
-  report.failures = best->quality["failures"].get<std::vector<std::string>>();
+  const std::string quads = run.file("quads" + context.extension);
+  run.stage("remesh the choice, faired", "ssq-remesh",
+            {input, best->param, "--target-faces", std::to_string(report.target_faces), "-o", quads});
+  run.stage("quality of the result", "ssq-quality",
+            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
+  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  report.valid = quality["valid"].get<bool>();
+  report.failures = quality["failures"].get<std::vector<std::string>>();
   if (options.require_valid && !report.valid)
     throw StageFailed("none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: " +
                           report.failures.front() + "); nothing written" + run.where(),
                       1);
-  run.copy(best->quads, fs::absolute(options.output).string());
+  run.copy(quads, fs::absolute(options.output).string());
   run.copy(best->param, run.file("param.json"));
-  run.copy(best->quality_file, run.file("quality.json"));
 
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
