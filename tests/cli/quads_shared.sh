@@ -8,8 +8,9 @@
 # mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on these
 # meshes yet for this fixed eigenvector; see bench/results/relax.md.) Then the
 # driver with its defaults: a valid quad mesh (flip-free too) within ±15 % of
-# the default face target. Refinement (§5.2.3) must never make the
-# relaxation worse and must help on some of these complexes.
+# the default face target, whose fairing lowers angle sigma at the same
+# Hausdorff distance. Refinement (§5.2.3) must never make the relaxation
+# worse and must help on some of these complexes.
 source "$(dirname "$0")/lib.sh"
 need_shared
 
@@ -80,6 +81,14 @@ for name in spot bob fandisk; do
   jq -e '(0.6 * .input.vertices) as $target | (.quad.quads - $target | fabs) <= 0.15 * $target' \
     "$name.work/quality.json" >/dev/null || fail "$name: $(jq .quad.quads "$name.work/quality.json") quads off target"
   echo "$name driver: $(jq -c '[.quad.quads, .angles.sigma, .distance.hausdorff_relative]' "$name.work/quality.json")"
+  # Its result is faired: lower angle sigma than the same remesh unfaired, no further from the input.
+  ssq-remesh -q "$mesh" "$name.work/param.json" --target-faces "$(jq .target_faces "$name.work/pipeline.json")" \
+    --fair 0 -o unfaired.obj
+  ssq-quality "$mesh" unfaired.obj --json >unfaired.json
+  jq -e -s '.[0].angles.sigma < .[1].angles.sigma and
+            .[0].distance.hausdorff_relative <= 1.02 * .[1].distance.hausdorff_relative + 1e-6' \
+    "$name.work/quality.json" unfaired.json >/dev/null ||
+    fail "$name: fairing did not lower sigma at the same distance: $(jq -c -s '[.[].angles.sigma, .[].distance.hausdorff_relative]' "$name.work/quality.json" unfaired.json)"
 done
 no_leftovers
 echo "quads_shared: ok"
