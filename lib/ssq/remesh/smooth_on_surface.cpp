@@ -62,7 +62,7 @@ class QuadsOnSurface {
   // Candidate moves of v within its tangent plane: the smoothing step towards
   // the mean of its neighbours, shorter and longer ones, and half way towards
   // each neighbour (which can untangle a fold or straighten a corner the mean cannot).
-  std::vector<Eigen::Vector3d> candidate_moves(int v, double step) const {
+  std::vector<Eigen::Vector3d> candidate_moves(int v, double step, bool parallelogram) const {
     const Eigen::Vector3d p = position(v);
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     for (int w : neighbours_[v]) target += position(w);
@@ -72,6 +72,24 @@ class QuadsOnSurface {
     const Eigen::Vector3d d = tangential(target - p);
     std::vector<Eigen::Vector3d> moves = {step * d, d, 0.25 * d};
     for (int w : neighbours_[v]) moves.push_back(0.5 * tangential(position(w) - p));
+    if (parallelogram) {
+      // And towards (and half way to) the mean of the points that would make
+      // each quad around v a parallelogram: on a regular grid, the orthogonal one.
+      Eigen::Vector3d target_point = Eigen::Vector3d::Zero();
+      int count = 0;
+      for (int f : incident_[v]) {
+        const auto& face = quads_.faces[f];
+        if (face.size() != 4) continue;
+        const int k = static_cast<int>(std::find(face.begin(), face.end(), v) - face.begin());
+        target_point += position(face[(k + 1) % 4]) + position(face[(k + 3) % 4]) - position(face[(k + 2) % 4]);
+        ++count;
+      }
+      if (count > 0) {
+        const Eigen::Vector3d to_parallelogram = tangential(target_point / count - p);
+        moves.push_back(to_parallelogram);
+        moves.push_back(0.5 * to_parallelogram);
+      }
+    }
     return moves;
   }
 
@@ -284,7 +302,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
       LocalShape best = before;
       Eigen::Vector3d best_point = p, best_normal = old_normal;
       bool found = false;
-      for (const Eigen::Vector3d& move : on.candidate_moves(v, step)) {
+      for (const Eigen::Vector3d& move : on.candidate_moves(v, step, false)) {
         on.move(v, p, move);
         const LocalShape after = on.shape_of(on.incident(v));
         const bool acceptable = after.defects < before.defects ||
@@ -336,7 +354,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       // close to the surface is made (closeness costs closest-point queries,
       // so it is asked last and of as few as possible).
       std::vector<std::pair<double, Eigen::Vector3d>> improving;
-      for (const Eigen::Vector3d& move : on.candidate_moves(v, 0.5)) {
+      for (const Eigen::Vector3d& move : on.candidate_moves(v, 0.5, true)) {
         on.move(v, p, move);
         const LocalShape after = on.shape_of(on.incident(v));
         if (after.defects <= before.defects && after.worst >= std::min(before.worst, kAcceptableJacobian) &&
