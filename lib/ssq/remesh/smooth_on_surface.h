@@ -34,7 +34,8 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
 
 // Fairing: greedy descent of the corner-angle energy Σ (angle − 90°)² (the
 // quantity whose mean ssq-quality reports as angle σ² when the mean angle is
-// 90°) over every vertex, with the same tangent-plane moves, in index order;
+// 90°) over every vertex, with the same tangent-plane moves and one towards
+// (and half way to) the point that makes its quads parallelograms, in index order;
 // later sweeps revisit only the vertices around a moved one. Of the moves
 // that lower the energy around a vertex without a new defect or a corner
 // worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
