@@ -202,7 +202,8 @@ class QuadsOnSurface {
     }
   }
 
-  LocalShape shape_of(const std::vector<int>& faces) const {
+  // Without flips: corners only, no closest-point query.
+  LocalShape shape_of(const std::vector<int>& faces, bool with_flips = true) const {
     LocalShape s;
     for (int f : faces) {
       const auto& face = quads_.faces[f];
@@ -218,7 +219,7 @@ class QuadsOnSurface {
         const double deviation = std::atan2(cross.norm(), e1.dot(e2)) - kRightAngle;
         s.angle_energy += deviation * deviation;
       }
-      s.defects += projector_.opposes(quads_.V, face);
+      if (with_flips) s.defects += projector_.opposes(quads_.V, face);
     }
     return s;
   }
@@ -349,16 +350,18 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       if (on.neighbours(v).empty()) continue;
       const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
       const LocalShape before = on.shape_of(on.incident(v));
-      // The moves that lower the angle energy without a new defect or a worse
-      // corner, lowest energy first; the first of them that keeps the quads
-      // close to the surface is made (closeness costs closest-point queries,
-      // so it is asked last and of as few as possible).
+      const LocalShape corners_before = on.shape_of(on.incident(v), false);
+      // The moves that lower the angle energy without a new inverted corner
+      // or a worse corner, lowest energy first; the first of them that makes
+      // no flipped face and keeps the quads close to the surface is made
+      // (both cost closest-point queries, so they are asked last and of as
+      // few as possible).
       std::vector<std::pair<double, Eigen::Vector3d>> improving;
       for (const Eigen::Vector3d& move : on.candidate_moves(v, 0.5, true)) {
         on.move(v, p, move);
-        const LocalShape after = on.shape_of(on.incident(v));
-        if (after.defects <= before.defects && after.worst >= std::min(before.worst, kAcceptableJacobian) &&
-            after.angle_energy < before.angle_energy)
+        const LocalShape after = on.shape_of(on.incident(v), false);
+        if (after.defects <= corners_before.defects &&
+            after.worst >= std::min(before.worst, kAcceptableJacobian) && after.angle_energy < before.angle_energy)
           improving.emplace_back(after.angle_energy, move);
       }
       on.place(v, p, old_normal);
@@ -370,6 +373,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       bool found = false;
       for (const auto& [energy_after, move] : improving) {
         on.move(v, p, move);
+        if (on.shape_of(on.incident(v)).defects > before.defects) continue;
         QuadsOnSurface::Closeness close = on.closeness(v);
         if (on.no_further(v, close, tolerance)) {
           on.reassign(v, close);
