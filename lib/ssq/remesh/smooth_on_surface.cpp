@@ -105,17 +105,14 @@ class QuadsOnSurface {
   }
   const Eigen::Vector3d& normal(int v) const { return normal_[v]; }
 
-  // Inverted corners (scaled Jacobian against the surface normal ≤ 0) and
-  // flipped faces (as ssq-quality decides them) among `faces`, their worst
-  // corner and angle energy.
   double mean_edge(int v) const {
     double sum = 0;
     for (int w : neighbours_[v]) sum += (position(w) - position(v)).norm();
     return neighbours_[v].empty() ? 0.0 : sum / static_cast<double>(neighbours_[v].size());
   }
 
-  // Lists every vertex of the input under the quad nearest to it, the quad
-  // that answers for it in closeness().
+  // Lists every vertex and triangle centroid of the input (its points) under
+  // the quad nearest to it, the quad that answers for it in closeness().
   void assign_surface_vertices(const mesh::TriMesh& surface) {
     const quality::Triangulation split = quality::split_faces(quads_);
     const quality::TriangleBvh bvh(quads_.V, split.triangles);
@@ -142,9 +139,8 @@ class QuadsOnSurface {
   }
 
   // How close the quads around v are to the surface, both ways: per incident
-  // quad the largest distance of its centroid and edge midpoints from the
-  // surface; per input vertex assigned to one of them its distance to the
-  // nearest of them (and which that is).
+  // quad its chord_of(); per input point assigned to one of them its
+  // distance to the nearest of them (and which that is).
   struct Closeness {
     std::vector<double> chord;
     std::vector<double> input;
@@ -167,8 +163,8 @@ class QuadsOnSurface {
       }
     return c;
   }
-  // Whether no quad and no input vertex is further from the other surface
-  // than before, or than `tolerance`. An input vertex's distance before is to
+  // Whether no quad and no input point is further from the other surface
+  // than before, or than `tolerance`. An input point's distance before is to
   // the quad it is assigned to: it bounds its distance to the whole quad
   // mesh, and no move can raise that bound above `tolerance` unnoticed.
   bool no_further(int v, const Closeness& after, double tolerance) const {
@@ -189,7 +185,7 @@ class QuadsOnSurface {
     for (int f : incident_[v])
       for (const Eigen::Vector3d& q : assigned_[f]) input_before_.push_back(distance_to_quad(q, f));
   }
-  // After a kept move: every input vertex around v answers to its nearest quad.
+  // After a kept move: every input point around v answers to its nearest quad.
   void reassign(int v, const Closeness& kept) {
     const std::vector<int>& faces = incident_[v];
     std::vector<std::vector<Eigen::Vector3d>> moved(faces.size());
@@ -202,7 +198,10 @@ class QuadsOnSurface {
     }
   }
 
-  // Without flips: corners only, no closest-point query.
+  // Inverted corners (scaled Jacobian against the surface normal ≤ 0) and
+  // flipped faces (as ssq-quality decides them) among `faces`, their worst
+  // corner and angle energy; without flips, corners only and no
+  // closest-point query.
   LocalShape shape_of(const std::vector<int>& faces, bool with_flips = true) const {
     LocalShape s;
     for (int f : faces) {
