@@ -11,7 +11,7 @@
 # a Hausdorff distance at most 1 % of the bounding-box diagonal and
 # extraordinary vertices exactly at the irregular nodes, and an angle sigma of
 # at most 10 degrees (the primal complex of eigenvector 32, column 31,
-# reaches 10.8 without ssq-remesh's fairing, 8.7 with it). Fairing must lower
+# reaches 10.8 without ssq-remesh's fairing, 8.0 with it). Fairing must lower
 # sigma and keep the Hausdorff distance.
 source "$(dirname "$0")/lib.sh"
 
