@@ -112,8 +112,9 @@ class QuadsOnSurface {
   }
 
   // Lists every vertex and triangle centroid of the input (its points) under
-  // the quad nearest to it, the quad that answers for it in closeness().
-  void assign_surface_vertices(const mesh::TriMesh& surface) {
+  // the quad nearest to it, the quad that answers for it in closeness(), and
+  // caches every quad's chord_of() for remember().
+  void assign_surface_points(const mesh::TriMesh& surface) {
     const quality::Triangulation split = quality::split_faces(quads_);
     const quality::TriangleBvh bvh(quads_.V, split.triangles);
     assigned_.assign(quads_.faces.size(), {});
@@ -123,15 +124,14 @@ class QuadsOnSurface {
     for (int i = 0; i < surface.num_vertices(); ++i) assign(surface.position(i));
     for (int f = 0; f < surface.num_faces(); ++f)
       assign((surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) + surface.position(surface.F()(f, 2))) / 3.0);
+    chord_.resize(quads_.faces.size());
+    for (int f = 0; f < static_cast<int>(quads_.faces.size()); ++f) chord_[f] = chord_of(f);
   }
 
-  // The largest distance closeness() measures anywhere on the mesh; caches
-  // every quad's chord distance for remember().
-  double largest_deviation() {
+  // The largest distance closeness() measures anywhere on the mesh.
+  double largest_deviation() const {
     double largest = 0;
-    chord_.resize(quads_.faces.size());
     for (int f = 0; f < static_cast<int>(quads_.faces.size()); ++f) {
-      chord_[f] = chord_of(f);
       largest = std::max(largest, chord_[f]);
       for (const Eigen::Vector3d& q : assigned_[f]) largest = std::max(largest, distance_to_quad(q, f));
     }
@@ -250,8 +250,8 @@ class QuadsOnSurface {
   const quality::SurfaceProjector projector_;
   std::vector<std::vector<int>> neighbours_, incident_;
   std::vector<Eigen::Vector3d> normal_;
-  std::vector<std::vector<Eigen::Vector3d>> assigned_;  // per quad, see assign_surface_vertices
-  std::vector<double> chord_;                            // per quad, see largest_deviation()
+  std::vector<std::vector<Eigen::Vector3d>> assigned_;  // per quad, see assign_surface_points()
+  std::vector<double> chord_;                            // per quad, see assign_surface_points()
   std::vector<double> chord_before_, input_before_;     // see remember()
 };
 
@@ -330,13 +330,13 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
   FairingResult result;
   QuadsOnSurface on(surface, quads);
-  on.assign_surface_vertices(surface);
+  on.assign_surface_points(surface);
   const int nv = on.vertices();
   long corners = 0;
   double energy = 0;
   for (const auto& face : quads.faces) corners += static_cast<long>(face.size());
   auto rms_degrees = [&](double e) { return corners > 0 ? std::sqrt(e / static_cast<double>(corners)) * kDegrees : 0.0; };
-  for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) energy += on.shape_of({f}).angle_energy;
+  for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) energy += on.shape_of({f}, false).angle_energy;
   result.angle_rms_before = rms_degrees(energy);
 
   const double largest = on.largest_deviation();
