@@ -76,8 +76,10 @@ MatrixFile parse_matrix_market(const std::string& bytes, const std::string& sour
     if (end == std::string::npos) break;
     in.skip_line();
   }
-  const long long rows = in.integer("row count", 0, (1ll << 31) - 1);
-  const long long cols = in.integer("column count", 0, (1ll << 31) - 1);
+  // A sparse matrix allocates an index per column (and per row while assembling) before any entry
+  // is read, so the dimensions are bounded, far above any mesh the eigensolver could handle.
+  const long long rows = in.integer("row count", 0, kMaxMatrixDimension);
+  const long long cols = in.integer("column count", 0, kMaxMatrixDimension);
   const long long nnz = in.integer("entry count", 0);
   // Every entry takes at least 6 bytes ("1 1 0\n"): refuse counts the file cannot hold.
   if (nnz > static_cast<long long>(bytes.size() / 6))

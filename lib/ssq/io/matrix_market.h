@@ -22,8 +22,12 @@ std::string format_matrix_market(const SparseMatrix& matrix, const std::map<std:
 void write_matrix_market(const std::string& path, const SparseMatrix& matrix,
                          const std::map<std::string, std::string>& metadata, bool symmetric = true);
 
+// Largest row or column count read: 2^24, about 16.8 million vertices, beyond what the
+// eigensolver's factorization fits in memory on a workstation.
+constexpr long long kMaxMatrixDimension = 1ll << 24;
+
 // Reads "coordinate real|integer general|symmetric" files.
-// \throw InputError naming the file: bad banner, counts that do not fit the file,
+// \throw InputError naming the file: bad banner, dimensions above kMaxMatrixDimension, counts that do not fit the file,
 // indices out of range, non-finite values, truncated data.
 MatrixFile read_matrix_market(const std::string& path);
 MatrixFile parse_matrix_market(const std::string& bytes, const std::string& source);

@@ -45,8 +45,13 @@ TEST_CASE("malformed Matrix Market files are refused", "[io]") {
         std::string::npos);
   CHECK(refusal("%%MatrixMarket matrix coordinate real general\n2 2 1\n1 1 nan\n").find("non-finite") !=
         std::string::npos);
-  CHECK(refusal("%%MatrixMarket matrix coordinate real general\n100000000 100000000 99999999999\n1 1 1\n")
+  CHECK(refusal("%%MatrixMarket matrix coordinate real general\n1000 1000 99999999999\n1 1 1\n")
             .find("more than a file") != std::string::npos);
+  // Found by fuzz_matrix_market: an empty matrix 2^31 - 1 columns wide took gigabytes before any entry was read.
+  CHECK(refusal("%%MatrixMarket matrix coordinate real general\n1 2147483647 0\n").find("column count") !=
+        std::string::npos);
+  CHECK(refusal("%%MatrixMarket matrix coordinate real general\n16777217 1 0\n").find("row count") !=
+        std::string::npos);
   CHECK(refusal("%%MatrixMarket matrix coordinate real general\n2 2 1\n1 1 1\n2 2 2\n").find("data after") !=
         std::string::npos);
 }
