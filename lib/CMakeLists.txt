@@ -1,5 +1,10 @@
 # The core library: one folder per idea under ssq/, every .cpp in it is part of libssq.
 file(GLOB_RECURSE SSQ_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ssq/*.cpp)
+if(SSQ_FUZZ)
+  # The fuzz targets read files and build complexes: the stages after those
+  # are left out, which halves the instrumented build.
+  list(FILTER SSQ_LIB_SOURCES INCLUDE REGEX "/ssq/(complex|io|mesh|morse|util)/")
+endif()
 
 # JSON Schemas are compiled in so that every reader validates without depending
 # on where (or whether) the suite is installed.

@@ -50,13 +50,4 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
   }
 }
 
-int stage_not_available(int argc, char** argv, const std::string& name, const std::string& description,
-                        const std::string& paper_section) {
-  auto app = make_app(name, description);
-  app->allow_extras();
-  return run(*app, argc, argv, [&] {
-    throw NotAvailableError("this stage (" + paper_section + " of the paper) is not built in this version of ssq");
-  });
-}
-
 }  // namespace ssq::cli

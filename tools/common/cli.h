@@ -17,8 +17,4 @@ std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& d
 // one line on stderr: "<tool>: error: <what>".
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
-// For tools whose stage is not part of this build yet: prints why and returns 1.
-int stage_not_available(int argc, char** argv, const std::string& name, const std::string& description,
-                        const std::string& paper_section);
-
 }  // namespace ssq::cli

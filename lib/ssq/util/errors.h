@@ -49,11 +49,4 @@ class UsageError : public Error {
   int exit_status() const override { return kExitUsage; }
 };
 
-// A stage that this version of the suite does not provide yet.
-class NotAvailableError : public Error {
- public:
-  using Error::Error;
-  int exit_status() const override { return kExitFailure; }
-};
-
 }  // namespace ssq
