@@ -9,6 +9,11 @@ foreach(src ${SSQ_TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
   target_link_libraries(${tool} PRIVATE ssq_cli)
+  if(SSQ_SANITIZE)
+    # A tool only parses options and calls the library: unoptimized it runs
+    # as fast, and compiles in half the time under the sanitizers.
+    target_compile_options(${tool} PRIVATE -O0)
+  endif()
   list(APPEND SSQ_TOOLS ${tool})
 endforeach()
 set(SSQ_TOOLS ${SSQ_TOOLS} PARENT_SCOPE)
