@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
               feature_file;
   double feature_angle = -1, feature_shift = 1.0;
   bool allow_boundary = false;
-  long long max_vertices = mesh::PreparePolicy{}.max_vertices;
+  // What ssq-eigs and every other reader of the Laplacian accept.
+  long long max_vertices = io::kMaxMatrixDimension;
 
   auto app = cli::make_app("ssq-laplace", "Cotangent Laplacian (stiffness) and lumped mass of a triangle mesh");
   app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY); - for stdin")->capture_default_str();
@@ -38,8 +39,9 @@ int main(int argc, char** argv) {
   app->add_option("--feature-shift", feature_shift, "σ added to the diagonal at feature vertices (§3.2)")
       ->capture_default_str();
   app->add_flag("--allow-boundary", allow_boundary, "Accept meshes with boundary (natural Neumann condition)");
-  app->add_option("--max-vertices", max_vertices, "Refuse meshes with more vertices than this")
-      ->check(CLI::PositiveNumber)
+  app->add_option("--max-vertices", max_vertices,
+                  "Refuse meshes with more vertices than this (at most the largest matrix a Matrix Market reader here accepts)")
+      ->check(CLI::Range(1LL, io::kMaxMatrixDimension))
       ->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {

@@ -1,5 +1,6 @@
 #include "ssq/remesh/smooth_on_surface.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,12 +23,17 @@ constexpr double kDegrees = 57.29577951308232;
 // as a fraction of the mean length of the edges at the vertex it moves (but
 // never further than the furthest one was before fairing).
 constexpr double kFairingTolerance = 0.2;
+// A fairing move must lower the angle energy by this much per corner around
+// the vertex (radians², about (0.06°)²): Newton steps would otherwise go on
+// making ever smaller gains, and fairing would never stop.
+constexpr double kLeastEnergyDrop = 1e-6;
 
 // What a vertex move changes in the quads around it.
 struct LocalShape {
   int defects = 0;                                          // inverted corners + flipped faces
   double worst = std::numeric_limits<double>::infinity();   // smallest corner scaled Jacobian
   double angle_energy = 0;                                  // Σ (corner angle − 90°)², radians²
+  int corners = 0;
 };
 
 // A quad mesh lying on a triangle surface, its vertices movable on it.
@@ -91,6 +97,35 @@ class QuadsOnSurface {
       }
     }
     return moves;
+  }
+
+  // The Newton step of the corner-angle energy of the quads around v over its
+  // tangent-plane displacement (gradient and Hessian by central differences,
+  // v held off the surface meanwhile), and half of it; a gradient step where
+  // the Hessian is not positive definite. At most half the mean edge length.
+  std::vector<Eigen::Vector3d> newton_moves(int v) {
+    const Eigen::Vector3d p = position(v), n = normal_[v];
+    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    const double reach = 0.5 * mean_edge(v), h = 1e-3 * reach;
+    if (!(h > 0)) return {};
+    auto energy = [&](double x, double y) {
+      quads_.V.row(v) = (p + x * t1 + y * t2).transpose();
+      return shape_of(incident_[v], false).angle_energy;
+    };
+    const double e0 = energy(0, 0), exp = energy(h, 0), exm = energy(-h, 0), eyp = energy(0, h), eym = energy(0, -h);
+    const double exy = (energy(h, h) - energy(h, -h) - energy(-h, h) + energy(-h, -h)) / (4 * h * h);
+    quads_.V.row(v) = p.transpose();
+    const Eigen::Vector2d gradient((exp - exm) / (2 * h), (eyp - eym) / (2 * h));
+    Eigen::Matrix2d hessian;
+    hessian << (exp - 2 * e0 + exm) / (h * h), exy, exy, (eyp - 2 * e0 + eym) / (h * h);
+    if (!(gradient.norm() > 0) || !gradient.allFinite() || !hessian.allFinite()) return {};
+    Eigen::Vector2d step;
+    const Eigen::LLT<Eigen::Matrix2d> llt(hessian);
+    if (llt.info() == Eigen::Success) step = -llt.solve(gradient);
+    else step = -reach * gradient.normalized();
+    if (step.norm() > reach) step *= reach / step.norm();
+    const Eigen::Vector3d move = step.x() * t1 + step.y() * t2;
+    return {move, 0.5 * move};
   }
 
   // Puts v at the surface point nearest p + move.
@@ -217,6 +252,7 @@ class QuadsOnSurface {
         s.worst = std::min(s.worst, jacobian);
         const double deviation = std::atan2(cross.norm(), e1.dot(e2)) - kRightAngle;
         s.angle_energy += deviation * deviation;
+        ++s.corners;
       }
       if (with_flips) s.defects += projector_.opposes(quads_.V, face);
     }
@@ -356,11 +392,14 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       // (both cost closest-point queries, so they are asked last and of as
       // few as possible).
       std::vector<std::pair<double, Eigen::Vector3d>> improving;
-      for (const Eigen::Vector3d& move : on.candidate_moves(v, 0.5, true)) {
+      std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, 0.5, true);
+      for (const Eigen::Vector3d& move : on.newton_moves(v)) moves.push_back(move);
+      for (const Eigen::Vector3d& move : moves) {
         on.move(v, p, move);
         const LocalShape after = on.shape_of(on.incident(v), false);
         if (after.defects <= corners_before.defects &&
-            after.worst >= std::min(before.worst, kAcceptableJacobian) && after.angle_energy < before.angle_energy)
+            after.worst >= std::min(before.worst, kAcceptableJacobian) &&
+            after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
           improving.emplace_back(after.angle_energy, move);
       }
       on.place(v, p, old_normal);

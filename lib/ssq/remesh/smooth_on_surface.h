@@ -34,11 +34,14 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
 
 // Fairing: greedy descent of the corner-angle energy Σ (angle − 90°)² (the
 // quantity whose mean ssq-quality reports as angle σ² when the mean angle is
-// 90°) over every vertex, with the same tangent-plane moves and one towards
-// (and half way to) the point that makes its quads parallelograms, in index order;
-// later sweeps revisit only the vertices around a moved one. Of the moves
-// that lower the energy around a vertex without a new defect or a corner
-// worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
+// 90°) over every vertex, with the same tangent-plane moves, one towards
+// (and half way to) the point that makes its quads parallelograms, and the
+// Newton step of the energy around the vertex (and half of it: the only move
+// that straightens a shear spread evenly over many quads, where every vertex
+// is already at its neighbours' mean), in index order; later sweeps revisit
+// only the vertices around a moved one. Of the moves that lower the energy
+// around a vertex by more than 10⁻⁶ rad² per corner without a new defect or a
+// corner worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
 // the quads close to the input both ways: no quad's edge midpoints, split
 // diagonal midpoint or triangle centroids (split as ssq-quality splits them)
 // further from the surface, and no input vertex or face centroid (each

@@ -131,3 +131,35 @@ TEST_CASE("fairing is deterministic and stops when no move lowers the angle ener
   CHECK(again.moves == 0);
   CHECK(first.V == faired);
 }
+
+TEST_CASE("fairing undoes a smooth shear, which no neighbour-averaging move sees", "[remesh]") {
+  // A 24 × 12 quad grid on a torus of revolution (whose coordinate lines
+  // meet at right angles), each ring of the grid turned about the axis by
+  // 0.3 sin v: every quad is sheared like its neighbours, so each vertex
+  // already sits near the mean of its neighbours and makes near
+  // parallelograms with them; a step down the angle energy's own gradient
+  // straightens it.
+  const int major = 24, minor = 12;
+  const mesh::TriMesh torus = mesh::make_torus(240, 120);
+  const quality::SurfaceProjector projector(torus);
+  mesh::PolygonSoup quads;
+  quads.V.resize(major * minor, 3);
+  for (int i = 0; i < major; ++i)
+    for (int j = 0; j < minor; ++j) {
+      const double v = 2 * M_PI * j / minor, u = 2 * M_PI * i / major + 0.3 * std::sin(v);
+      const Eigen::Vector3d p((1 + 0.35 * std::cos(v)) * std::cos(u), (1 + 0.35 * std::cos(v)) * std::sin(u), 0.35 * std::sin(v));
+      quads.V.row(i * minor + j) = projector.closest_point(p).point.transpose();
+    }
+  auto id = [&](int i, int j) { return ((i + major) % major) * minor + (j + minor) % minor; };
+  for (int i = 0; i < major; ++i)
+    for (int j = 0; j < minor; ++j) quads.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  const quality::QualityReport before = quality::measure_quality(torus, quads);
+  REQUIRE(before.inverted_corners == 0);
+  REQUIRE(before.flipped_faces == 0);
+  remesh::fair_on_surface(torus, quads, 10);
+  const quality::QualityReport after = quality::measure_quality(torus, quads);
+  INFO("angle sigma " << before.angle_sigma << " -> " << after.angle_sigma);
+  CHECK(after.angle_sigma < 0.75 * before.angle_sigma);  // neighbour moves alone: 30.2° -> 27.3°
+  CHECK(after.inverted_corners == 0);
+  CHECK(after.flipped_faces == 0);
+}
