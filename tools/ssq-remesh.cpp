@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
-  int smooth_sweeps = 10, fair_sweeps = 10;
+  int smooth_sweeps = 10, fit_sweeps = 10, fair_sweeps = 10;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -33,7 +33,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app->add_flag("--ascii", ascii, "Write PLY as ASCII");
   app->add_option("--smooth", smooth_sweeps,
-                  "Sweeps of tangential smoothing near inverted corners and flipped faces, on the input surface (0: the §5.3 samples as they are)")
+                  "Sweeps of tangential smoothing near inverted corners and flipped faces, on the input surface (0, with --fit 0 and --fair 0: the §5.3 samples as they are)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app->add_option("--fit", fit_sweeps,
+                  "Sweeps of fitting: vertices of quads that step over a feature (further than 0.2 edge from the input, "
+                  "or leaving input points that far) moved onto it, on the input surface (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   app->add_option("--fair", fair_sweeps,
@@ -67,6 +72,13 @@ int main(int argc, char** argv) {
       if (s.defects_before > 0)
         log::info("smoothing near inverted corners and flipped faces: " + std::to_string(s.defects_before) + " -> " +
                   std::to_string(s.defects_after) + " (" + std::to_string(s.moves) + " vertex moves)");
+    }
+    if (fit_sweeps > 0) {
+      const remesh::FittingResult f = remesh::fit_to_surface(mesh, result.quads, fit_sweeps);
+      char line[160];
+      std::snprintf(line, sizeof line, "fitting: largest distance to the input %g -> %g, %ld vertex moves in %d sweeps",
+                    f.largest_before, f.largest_after, f.moves, f.sweeps);
+      log::info(line);
     }
     if (fair_sweeps > 0) {
       const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fair_sweeps);

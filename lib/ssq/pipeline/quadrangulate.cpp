@@ -190,8 +190,9 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     const io::Json relaxed = io::read_document(attempt.param, "param");
     attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
                         relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
-    // Unfaired: fairing keeps validity and the distance to the input, so the
-    // choice is the same without it, and only the chosen mesh is faired.
+    // Fitted (it changes the distance to the input the choice looks at) but
+    // unfaired: fairing keeps validity and that distance, so the choice is
+    // the same without it, and only the chosen mesh is faired.
     run.require_success(step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
                              {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
                               "0", "-o", attempt.quads}));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "ssq/quality/quad_quality.h"
@@ -27,6 +28,15 @@ constexpr double kFairingTolerance = 0.2;
 // the vertex (radians², about (0.06°)²): Newton steps would otherwise go on
 // making ever smaller gains, and fairing would never stop.
 constexpr double kLeastEnergyDrop = 1e-6;
+// Fitting moves the vertices of quads that are, or leave an input point,
+// further than this fraction of their mean edge length from the other
+// surface: not the sagitta of sampling a curved surface (e²/8R, a few per
+// cent of e where the quads follow it) but a feature the grid steps over.
+constexpr double kStrayFraction = 0.2;
+// The corners a fitting move may leave: a vertex pulled onto a feature
+// stands steeply over its neighbours, whose corners, seen along their own
+// normals, narrow (0.2: projected angles between 11.5° and 168.5°).
+constexpr double kFittingJacobian = 0.2;
 
 // What a vertex move changes in the quads around it.
 struct LocalShape {
@@ -180,6 +190,12 @@ class QuadsOnSurface {
     std::vector<double> chord;
     std::vector<double> input;
     std::vector<int> nearest;  // index into incident(v)
+    double largest() const {
+      double d = 0;
+      for (double x : chord) d = std::max(d, x);
+      for (double x : input) d = std::max(d, x);
+      return d;
+    }
   };
   Closeness closeness(int v) const {
     Closeness c;
@@ -198,6 +214,29 @@ class QuadsOnSurface {
       }
     return c;
   }
+  // The input point assigned to a quad around v that lies furthest from it, and that distance.
+  std::pair<Eigen::Vector3d, double> farthest_point(int v) const {
+    std::pair<Eigen::Vector3d, double> farthest{position(v), 0.0};
+    for (int f : incident_[v])
+      for (const Eigen::Vector3d& q : assigned_[f]) {
+        const double d = distance_to_quad(q, f);
+        if (d > farthest.second) farthest = {q, d};
+      }
+    return farthest;
+  }
+  // Whether quad f or an input point assigned to it is further than
+  // `fraction` of f's mean edge length from the other surface.
+  bool strays(int f, double fraction) const {
+    const auto& face = quads_.faces[f];
+    double perimeter = 0;
+    for (std::size_t k = 0; k < face.size(); ++k) perimeter += (position(face[(k + 1) % face.size()]) - position(face[k])).norm();
+    const double limit = fraction * perimeter / static_cast<double>(face.size());
+    if (chord_[f] > limit) return true;
+    for (const Eigen::Vector3d& q : assigned_[f])
+      if (distance_to_quad(q, f) > limit) return true;
+    return false;
+  }
+
   // Whether no quad and no input point is further from the other surface
   // than before, or than `tolerance`. An input point's distance before is to
   // the quad it is assigned to: it bounds its distance to the whole quad
@@ -360,6 +399,54 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     }
   }
   result.defects_after = total_defects();
+  return result;
+}
+
+FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
+  FittingResult result;
+  QuadsOnSurface on(surface, quads);
+  on.assign_surface_points(surface);
+  result.largest_before = on.largest_deviation();
+  const int nf = static_cast<int>(quads.faces.size());
+  for (; result.sweeps < sweeps; ++result.sweeps) {
+    std::vector<int> region;
+    for (int f = 0; f < nf; ++f)
+      if (on.strays(f, kStrayFraction)) region.insert(region.end(), quads.faces[f].begin(), quads.faces[f].end());
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    long moves = 0;
+    for (int v : region) {
+      if (on.neighbours(v).empty()) continue;
+      const auto [target, distance] = on.farthest_point(v);
+      if (distance <= kStrayFraction * on.mean_edge(v)) continue;
+      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+      const LocalShape before = on.shape_of(on.incident(v));
+      double best = on.closeness(v).largest();
+      Eigen::Vector3d best_point = p, best_normal = old_normal;
+      QuadsOnSurface::Closeness kept;
+      // Onto the stray point itself, or the surface half or a quarter of the way there.
+      for (double fraction : {1.0, 0.5, 0.25}) {
+        on.move(v, p, fraction * (target - p));
+        const LocalShape after = on.shape_of(on.incident(v));
+        if (after.defects > before.defects || after.worst < std::min(before.worst, kFittingJacobian)) continue;
+        QuadsOnSurface::Closeness close = on.closeness(v);
+        if (close.largest() < best) {
+          best = close.largest();
+          best_point = on.position(v);
+          best_normal = on.normal(v);
+          kept = std::move(close);
+        }
+      }
+      on.place(v, best_point, best_normal);
+      if (!kept.chord.empty()) {
+        on.reassign(v, kept);
+        ++moves;
+      }
+    }
+    if (moves == 0) break;
+    result.moves += moves;
+  }
+  result.largest_after = on.largest_deviation();
   return result;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Tangential smoothing of a quad mesh on the surface it was sampled from:
-// repair of inverted corners and flipped faces, then fairing of the angles.
+// repair of inverted corners and flipped faces, fitting onto features the
+// grid steps over, then fairing of the angles.
 //
 // The grid samples of §5.3 are only as well placed as the parameterization:
 // around a node whose patch corners open unevenly (a valence-3 node at
@@ -31,6 +32,27 @@ struct SmoothingResult {
 // Deterministic: the sweeps visit vertices in index order.
 SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps,
                                   double step = 0.5);
+
+// Fitting: where a quad, or an input vertex or face centroid answering to it,
+// lies further than 0.2 × the quad's mean edge length from the other surface
+// (a horn tip or a crease the grid steps over, not the sagitta of sampling a
+// smooth surface), each vertex of that quad in index order tries to move onto
+// the furthest input point among its quads, or onto the surface half or a
+// quarter of the way there, and makes the move that brings the furthest
+// point or quad around it (both ways, as fairing measures them) nearest,
+// provided that is nearer than before, it makes no new defect and leaves
+// no corner worse than min(before, scaled Jacobian 0.2): a vertex pulled
+// onto a feature stands steeply over its neighbours. Sweeps stop when no
+// vertex moves. Connectivity is untouched.
+struct FittingResult {
+  long moves = 0;
+  int sweeps = 0;
+  double largest_before = 0;  // largest distance between the quads and the input, both ways, before ...
+  double largest_after = 0;   // ... and after
+};
+
+// \pre as smooth_on_surface. Deterministic.
+FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps);
 
 // Fairing: greedy descent of the corner-angle energy Σ (angle − 90°)² (the
 // quantity whose mean ssq-quality reports as angle σ² when the mean angle is

@@ -163,3 +163,43 @@ TEST_CASE("fairing undoes a smooth shear, which no neighbour-averaging move sees
   CHECK(after.inverted_corners == 0);
   CHECK(after.flipped_faces == 0);
 }
+
+TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads valid", "[remesh]") {
+  // A unit sphere with a narrow bump (height 0.15, width about half a quad
+  // edge) centred between the grid vertices of a cube sphere laid on it: the
+  // quads span the bump and leave its top a long way from them.
+  const mesh::TriMesh round = mesh::make_icosphere(6);
+  mesh::PolygonSoup quads = test::quad_cube(8, 1.0);
+  const Eigen::Vector3d top = (Eigen::Vector3d(quads.V.row(quads.faces[27][0])) * 0.8 +
+                               Eigen::Vector3d(quads.V.row(quads.faces[27][2])) * 0.2).normalized();
+  mesh::Vertices bumped = round.V();
+  for (int i = 0; i < bumped.rows(); ++i) {
+    const Eigen::Vector3d p = bumped.row(i).transpose();
+    bumped.row(i) = (p * (1 + 0.15 * std::exp(-(p - top).squaredNorm() / 0.004))).transpose();
+  }
+  const mesh::TriMesh surface(bumped, round.F());
+  const quality::SurfaceProjector projector(surface);
+  for (int v = 0; v < quads.V.rows(); ++v)
+    quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
+  const auto faces = quads.faces;
+  const quality::QualityReport before = quality::measure_quality(surface, quads);
+  REQUIRE(before.inverted_corners == 0);
+  REQUIRE(before.flipped_faces == 0);
+
+  const remesh::FittingResult result = remesh::fit_to_surface(surface, quads, 10);
+  const quality::QualityReport after = quality::measure_quality(surface, quads);
+  INFO("Hausdorff " << before.hausdorff << " -> " << after.hausdorff << ", " << result.moves << " moves");
+  CHECK(result.moves > 0);
+  CHECK(result.largest_after < result.largest_before);
+  CHECK(after.hausdorff < 0.5 * before.hausdorff);
+  CHECK(after.inverted_corners == 0);
+  CHECK(after.flipped_faces == 0);
+  CHECK(quads.faces == faces);
+
+  // On a surface the grid follows, nothing strays: nothing moves.
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  mesh::PolygonSoup on_sphere = test::quad_cube(8, 1.0);
+  const mesh::Vertices placed = on_sphere.V;
+  CHECK(remesh::fit_to_surface(sphere, on_sphere, 10).moves == 0);
+  CHECK(on_sphere.V == placed);
+}
