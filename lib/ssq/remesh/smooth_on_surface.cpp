@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -407,15 +408,22 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
   QuadsOnSurface on(surface, quads);
   on.assign_surface_points(surface);
   result.largest_before = on.largest_deviation();
-  const int nf = static_cast<int>(quads.faces.size());
-  for (; result.sweeps < sweeps; ++result.sweeps) {
-    std::vector<int> region;
-    for (int f = 0; f < nf; ++f)
-      if (on.strays(f, kStrayFraction)) region.insert(region.end(), quads.faces[f].begin(), quads.faces[f].end());
-    std::sort(region.begin(), region.end());
-    region.erase(std::unique(region.begin(), region.end()), region.end());
-    long moves = 0;
-    for (int v : region) {
+  // The vertices of the stray quads among `faces`, in index order.
+  auto stray_vertices = [&](const std::vector<int>& faces) {
+    std::vector<int> vertices;
+    for (int f : faces)
+      if (on.strays(f, kStrayFraction)) vertices.insert(vertices.end(), quads.faces[f].begin(), quads.faces[f].end());
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    return vertices;
+  };
+  std::vector<int> all_faces(quads.faces.size());
+  std::iota(all_faces.begin(), all_faces.end(), 0);
+  // The first sweep visits every stray quad; later ones only those around a moved vertex.
+  std::vector<int> active = stray_vertices(all_faces);
+  for (; result.sweeps < sweeps && !active.empty(); ++result.sweeps) {
+    std::vector<int> touched;
+    for (int v : active) {
       if (on.neighbours(v).empty()) continue;
       const auto [target, distance] = on.farthest_point(v);
       if (distance <= kStrayFraction * on.mean_edge(v)) continue;
@@ -440,11 +448,13 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
       on.place(v, best_point, best_normal);
       if (!kept.chord.empty()) {
         on.reassign(v, kept);
-        ++moves;
+        ++result.moves;
+        touched.insert(touched.end(), on.incident(v).begin(), on.incident(v).end());
       }
     }
-    if (moves == 0) break;
-    result.moves += moves;
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    active = stray_vertices(touched);
   }
   result.largest_after = on.largest_deviation();
   return result;

@@ -40,10 +40,11 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
 // the furthest input point among its quads, or onto the surface half or a
 // quarter of the way there, and makes the move that brings the furthest
 // point or quad around it (both ways, as fairing measures them) nearest,
-// provided that is nearer than before, it makes no new defect and leaves
+// provided that is nearer than before, it makes no new defect and it leaves
 // no corner worse than min(before, scaled Jacobian 0.2): a vertex pulled
-// onto a feature stands steeply over its neighbours. Sweeps stop when no
-// vertex moves. Connectivity is untouched.
+// onto a feature stands steeply over its neighbours. Later sweeps visit only
+// the stray quads around a moved vertex; they stop when no vertex moves.
+// Connectivity is untouched.
 struct FittingResult {
   long moves = 0;
   int sweeps = 0;
