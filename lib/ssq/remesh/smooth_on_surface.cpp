@@ -26,9 +26,10 @@ constexpr double kDegrees = 57.29577951308232;
 // never further than the furthest one was before fairing).
 constexpr double kFairingTolerance = 0.2;
 // A fairing move must lower the angle energy by this much per corner around
-// the vertex (radians², about (0.06°)²): Newton steps would otherwise go on
-// making ever smaller gains, and fairing would never stop.
-constexpr double kLeastEnergyDrop = 1e-6;
+// the vertex (radians², about (0.18°)²): Newton steps would otherwise go on
+// making ever smaller gains, each paid for with closest-point queries
+// (10⁻⁶ took the bunny's fairing from 17.7 to 19.7 s for 0.01° less σ).
+constexpr double kLeastEnergyDrop = 1e-5;
 // Fitting moves the vertices of quads that are, or leave an input point,
 // further than this fraction of their mean edge length from the other
 // surface: not the sagitta of sampling a curved surface (e²/8R, a few per

@@ -63,7 +63,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
 // that straightens a shear spread evenly over many quads, where every vertex
 // is already at its neighbours' mean), in index order; later sweeps revisit
 // only the vertices around a moved one. Of the moves that lower the energy
-// around a vertex by more than 10⁻⁶ rad² per corner without a new defect or a
+// around a vertex by more than 10⁻⁵ rad² per corner without a new defect or a
 // corner worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
 // the quads close to the input both ways: no quad's edge midpoints, split
 // diagonal midpoint or triangle centroids (split as ssq-quality splits them)
