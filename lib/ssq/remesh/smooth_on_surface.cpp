@@ -124,12 +124,12 @@ class QuadsOnSurface {
       quads_.V.row(v) = (p + x * t1 + y * t2).transpose();
       return shape_of(incident_[v], false).angle_energy;
     };
-    const double e0 = energy(0, 0), exp = energy(h, 0), exm = energy(-h, 0), eyp = energy(0, h), eym = energy(0, -h);
-    const double exy = (energy(h, h) - energy(h, -h) - energy(-h, h) + energy(-h, -h)) / (4 * h * h);
+    const double here = energy(0, 0), right = energy(h, 0), left = energy(-h, 0), up = energy(0, h), down = energy(0, -h);
+    const double mixed = (energy(h, h) - energy(h, -h) - energy(-h, h) + energy(-h, -h)) / (4 * h * h);
     quads_.V.row(v) = p.transpose();
-    const Eigen::Vector2d gradient((exp - exm) / (2 * h), (eyp - eym) / (2 * h));
+    const Eigen::Vector2d gradient((right - left) / (2 * h), (up - down) / (2 * h));
     Eigen::Matrix2d hessian;
-    hessian << (exp - 2 * e0 + exm) / (h * h), exy, exy, (eyp - 2 * e0 + eym) / (h * h);
+    hessian << (right - 2 * here + left) / (h * h), mixed, mixed, (up - 2 * here + down) / (h * h);
     if (!(gradient.norm() > 0) || !gradient.allFinite() || !hessian.allFinite()) return {};
     Eigen::Vector2d step;
     const Eigen::LLT<Eigen::Matrix2d> llt(hessian);
