@@ -200,9 +200,22 @@ class QuadsOnSurface {
     }
   };
   Closeness closeness(int v) const {
+    Closeness c = input_closeness(v);
+    for (int f : incident_[v]) c.chord.push_back(chord_of(f));
+    return c;
+  }
+  // closeness(v).largest() where v stands now, from the cached chords (exact:
+  // every kept move updates those of its quads through reassign()), without
+  // the closest-point queries that recomputing them takes.
+  double largest_around(int v) const {
+    Closeness c = input_closeness(v);
+    for (int f : incident_[v]) c.chord.push_back(chord_[f]);
+    return c.largest();
+  }
+  // The input half of closeness(v).
+  Closeness input_closeness(int v) const {
     Closeness c;
     const std::vector<int>& faces = incident_[v];
-    for (int f : faces) c.chord.push_back(chord_of(f));
     for (int f : faces)
       for (const Eigen::Vector3d& q : assigned_[f]) {
         double nearest = std::numeric_limits<double>::infinity();
@@ -430,7 +443,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
       if (distance <= kStrayFraction * on.mean_edge(v)) continue;
       const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
       const LocalShape before = on.shape_of(on.incident(v));
-      double best = on.closeness(v).largest();
+      double best = on.largest_around(v);
       Eigen::Vector3d best_point = p, best_normal = old_normal;
       QuadsOnSurface::Closeness kept;
       // Onto the stray point itself, or the surface half or a quarter of the way there.

@@ -86,15 +86,22 @@ mesh::PolygonSoup jittered_cube_sphere(const mesh::TriMesh& sphere, int n) {
   return quads;
 }
 
+// ssq-quality's report on quads lying on surface, which must have no
+// inverted corner and no flipped face to start with.
+quality::QualityReport measure_valid(const mesh::TriMesh& surface, const mesh::PolygonSoup& quads) {
+  const quality::QualityReport report = quality::measure_quality(surface, quads);
+  REQUIRE(report.inverted_corners == 0);
+  REQUIRE(report.flipped_faces == 0);
+  return report;
+}
+
 }  // namespace
 
 TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the quads off the surface", "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(5);
   mesh::PolygonSoup quads = jittered_cube_sphere(sphere, 10);
   const auto faces = quads.faces;
-  const quality::QualityReport before = quality::measure_quality(sphere, quads);
-  REQUIRE(before.inverted_corners == 0);
-  REQUIRE(before.flipped_faces == 0);
+  const quality::QualityReport before = measure_valid(sphere, quads);
 
   const remesh::FairingResult result = remesh::fair_on_surface(sphere, quads, 10);
   const quality::QualityReport after = quality::measure_quality(sphere, quads);
@@ -153,9 +160,7 @@ TEST_CASE("fairing undoes a smooth shear, which no neighbour-averaging move sees
   auto id = [&](int i, int j) { return ((i + major) % major) * minor + (j + minor) % minor; };
   for (int i = 0; i < major; ++i)
     for (int j = 0; j < minor; ++j) quads.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-  const quality::QualityReport before = quality::measure_quality(torus, quads);
-  REQUIRE(before.inverted_corners == 0);
-  REQUIRE(before.flipped_faces == 0);
+  const quality::QualityReport before = measure_valid(torus, quads);
   remesh::fair_on_surface(torus, quads, 10);
   const quality::QualityReport after = quality::measure_quality(torus, quads);
   INFO("angle sigma " << before.angle_sigma << " -> " << after.angle_sigma);
@@ -182,9 +187,7 @@ TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads v
   for (int v = 0; v < quads.V.rows(); ++v)
     quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
   const auto faces = quads.faces;
-  const quality::QualityReport before = quality::measure_quality(surface, quads);
-  REQUIRE(before.inverted_corners == 0);
-  REQUIRE(before.flipped_faces == 0);
+  const quality::QualityReport before = measure_valid(surface, quads);
 
   const remesh::FittingResult result = remesh::fit_to_surface(surface, quads, 10);
   const quality::QualityReport after = quality::measure_quality(surface, quads);
