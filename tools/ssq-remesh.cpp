@@ -10,6 +10,7 @@
 #include "ssq/remesh/smooth_on_surface.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
+#include "ssq/util/parallel.h"
 
 int main(int argc, char** argv) {
   using namespace ssq;
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
-  int smooth_sweeps = 10, fit_sweeps = 10, fair_sweeps = 10;
+  int smooth_sweeps = 10, fit_sweeps = 10, fair_sweeps = 10, threads = 0;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -46,6 +47,10 @@ int main(int argc, char** argv) {
                   "the quads no further from the input (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
+  app->add_option("--threads", threads,
+                  "Threads for smoothing, fitting and fairing (0: all cores); the result is the same for any count")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   app->add_flag("--patch-ids", patch_ids, "Write each quad's patch (PLY face property label, OBJ groups patch_<id>)");
 
   return cli::run(*app, argc, argv, [&] {
@@ -68,20 +73,20 @@ int main(int argc, char** argv) {
                                               " samples outside every chart triangle (snapped)"
                                         : ""));
     if (smooth_sweeps > 0) {
-      const remesh::SmoothingResult s = remesh::smooth_on_surface(mesh, result.quads, smooth_sweeps);
+      const remesh::SmoothingResult s = remesh::smooth_on_surface(mesh, result.quads, smooth_sweeps, util::thread_count(threads));
       if (s.defects_before > 0)
         log::info("smoothing near inverted corners and flipped faces: " + std::to_string(s.defects_before) + " -> " +
                   std::to_string(s.defects_after) + " (" + std::to_string(s.moves) + " vertex moves)");
     }
     if (fit_sweeps > 0) {
-      const remesh::FittingResult f = remesh::fit_to_surface(mesh, result.quads, fit_sweeps);
+      const remesh::FittingResult f = remesh::fit_to_surface(mesh, result.quads, fit_sweeps, util::thread_count(threads));
       char line[160];
       std::snprintf(line, sizeof line, "fitting: largest distance to the input %g -> %g, %ld vertex moves in %d sweeps",
                     f.largest_before, f.largest_after, f.moves, f.sweeps);
       log::info(line);
     }
     if (fair_sweeps > 0) {
-      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fair_sweeps);
+      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fair_sweeps, util::thread_count(threads));
       char line[160];
       std::snprintf(line, sizeof line, "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
                     f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);

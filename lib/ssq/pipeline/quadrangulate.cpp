@@ -19,6 +19,7 @@
 #include "ssq/io/mesh_io.h"
 #include "ssq/pipeline/process.h"
 #include "ssq/util/log.h"
+#include "ssq/util/parallel.h"
 
 namespace ssq::pipeline {
 namespace {
@@ -195,7 +196,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     // the same without it, and only the chosen mesh is faired.
     run.require_success(step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
                              {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
-                              "0", "-o", attempt.quads}));
+                              "0", "--threads", std::to_string(context.threads), "-o", attempt.quads}));
     run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",
                              {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
                               std::to_string(context.threads)}));
@@ -352,8 +353,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
   const CandidateContext context{input, eigs, fs::path(options.output).extension().string(), report.target_faces,
                                  options.threads};
-  const std::size_t batch = std::max<std::size_t>(
-      1, options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t batch = util::thread_count(options.threads);
   std::optional<Attempt> best;
   std::size_t tried = 0;
   for (std::size_t first = 0; first < relaxed.size() && !(best && best->final()); first += batch) {
@@ -381,7 +381,8 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   report.choice = best->candidate;
   const std::string quads = run.file("quads" + context.extension);
   run.stage("remesh the choice, faired", "ssq-remesh",
-            {input, best->param, "--target-faces", std::to_string(report.target_faces), "-o", quads});
+            {input, best->param, "--target-faces", std::to_string(report.target_faces), "--threads",
+             std::to_string(options.threads), "-o", quads});
   run.stage("quality of the result", "ssq-quality",
             {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
   const io::Json quality = io::read_document(run.file("quality.json"), "quality");

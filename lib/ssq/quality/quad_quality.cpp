@@ -1,9 +1,7 @@
 #include "ssq/quality/quad_quality.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/quality/soup_fingerprint.h"
@@ -11,34 +9,15 @@
 #include "ssq/quality/surface_samples.h"
 #include "ssq/quality/triangle_bvh.h"
 #include "ssq/util/log.h"
+#include "ssq/util/parallel.h"
 
 namespace ssq::quality {
 namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 constexpr int kAngleBins = 36;  // 5° each
-
-// Runs body(i) for i in [0, n) on `threads` threads. Each i writes only its
-// own result slot, so the outcome does not depend on the scheduling.
-template <class Body>
-void parallel_for(long n, int threads, const Body& body) {
-  constexpr long kChunk = 2048;
-  std::atomic<long> next{0};
-  auto worker = [&] {
-    for (long begin = next.fetch_add(kChunk); begin < n; begin = next.fetch_add(kChunk))
-      for (long i = begin; i < std::min(n, begin + kChunk); ++i) body(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads && t * kChunk < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
-}
-
-int resolve_threads(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hardware = std::thread::hardware_concurrency();
-  return static_cast<int>(std::clamp(hardware, 1u, 8u));
-}
+// Closest-point queries handed to a thread at a time.
+constexpr long kQueryChunk = 2048;
 
 struct Moments {
   long count = 0;
@@ -146,7 +125,7 @@ Triangulation split_faces(const mesh::PolygonSoup& soup) {
 QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSoup& quad,
                               const QualityOptions& options) {
   QualityReport r;
-  const int threads = resolve_threads(options.threads);
+  const int threads = util::thread_count(options.threads, 8);
   log::Progress progress("quality");
 
   InputSummary& in = r.input;
@@ -195,17 +174,17 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   for (std::size_t v = 0; v < topo.referenced.size(); ++v)
     if (topo.referenced[v]) quad_vertices.push_back(static_cast<int>(v));
   std::vector<ClosestPoint> vertex_on_input(Q.rows());
-  parallel_for(static_cast<long>(quad_vertices.size()), threads, [&](long i) {
+  util::parallel_for(static_cast<long>(quad_vertices.size()), threads, [&](long i) {
     const int v = quad_vertices[i];
     vertex_on_input[v] = input_surface.closest_point(row(Q, v));
-  });
+  }, kQueryChunk);
   std::vector<double> quad_vertex_d2(quad_vertices.size());
   for (std::size_t i = 0; i < quad_vertices.size(); ++i)
     quad_vertex_d2[i] = vertex_on_input[quad_vertices[i]].squared_distance;
 
   std::vector<char> face_flipped(quad.faces.size(), 0);
-  parallel_for(static_cast<long>(quad.faces.size()), threads,
-               [&](long f) { face_flipped[f] = input_surface.opposes(Q, quad.faces[f]); });
+  util::parallel_for(static_cast<long>(quad.faces.size()), threads,
+               [&](long f) { face_flipped[f] = input_surface.opposes(Q, quad.faces[f]); }, kQueryChunk);
   for (char flipped : face_flipped) r.flipped_faces += flipped;
 
   // ---- corner angles and scaled Jacobians of the quads
@@ -247,22 +226,22 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
 
   const std::vector<FaceSample> quad_samples = sample_triangles(Q, split.triangles, samples);
   std::vector<double> quad_face_d2(quad_samples.size()), normal_error(quad_samples.size());
-  parallel_for(static_cast<long>(quad_samples.size()), threads, [&](long i) {
+  util::parallel_for(static_cast<long>(quad_samples.size()), threads, [&](long i) {
     const FaceSample& s = quad_samples[i];
     const ClosestPoint c = input_surface.closest_point(s.point);
     quad_face_d2[i] = c.squared_distance;
     const Triangle& t = split.triangles[s.triangle];
     const Eigen::Vector3d n_quad = unit_normal(row(Q, t[0]), row(Q, t[1]), row(Q, t[2]));
     normal_error[i] = (n_quad - input.face_normal(c.triangle)).squaredNorm();
-  });
+  }, kQueryChunk);
   progress.update("quad → input done");
 
   const std::vector<FaceSample> input_samples = sample_triangles(input.V(), input_triangles, samples);
   std::vector<double> input_vertex_d2(input.num_vertices()), input_face_d2(input_samples.size());
-  parallel_for(input.num_vertices(), threads,
-               [&](long v) { input_vertex_d2[v] = quad_bvh.closest_point(input.position(static_cast<int>(v))).squared_distance; });
-  parallel_for(static_cast<long>(input_samples.size()), threads,
-               [&](long i) { input_face_d2[i] = quad_bvh.closest_point(input_samples[i].point).squared_distance; });
+  util::parallel_for(input.num_vertices(), threads,
+               [&](long v) { input_vertex_d2[v] = quad_bvh.closest_point(input.position(static_cast<int>(v))).squared_distance; }, kQueryChunk);
+  util::parallel_for(static_cast<long>(input_samples.size()), threads,
+               [&](long i) { input_face_d2[i] = quad_bvh.closest_point(input_samples[i].point).squared_distance; }, kQueryChunk);
 
   r.quad_to_input = summarise(quad_vertex_d2, quad_face_d2);
   r.input_to_quad = summarise(input_vertex_d2, input_face_d2);

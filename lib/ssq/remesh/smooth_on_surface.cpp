@@ -5,11 +5,13 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "ssq/quality/quad_quality.h"
 #include "ssq/quality/surface_projector.h"
+#include "ssq/util/parallel.h"
 
 namespace ssq::remesh {
 namespace {
@@ -39,6 +41,16 @@ constexpr double kStrayFraction = 0.2;
 // stands steeply over its neighbours, whose corners, seen along their own
 // normals, narrow (0.2: projected angles between 11.5° and 168.5°).
 constexpr double kFittingJacobian = 0.2;
+// Vertices of a block, in which fitting and fairing move vertices one after
+// the other while other threads move those of other blocks: small enough
+// for many blocks to share out, large enough that a sweep still carries a
+// move's effect far (a shear spread over a whole patch is undone only when
+// neighbour after neighbour moves on what the previous one did).
+constexpr std::size_t kBlockVertices = 512;
+// Levels of blocks; the last one is visited by one thread.
+constexpr int kLevels = 4;
+// Closest-point queries handed to a thread at a time.
+constexpr long kQueryChunk = 1024;
 
 // What a vertex move changes in the quads around it.
 struct LocalShape {
@@ -51,8 +63,8 @@ struct LocalShape {
 // A quad mesh lying on a triangle surface, its vertices movable on it.
 class QuadsOnSurface {
  public:
-  QuadsOnSurface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads)
-      : quads_(quads), projector_(surface), neighbours_(quads.V.rows()), incident_(quads.V.rows()) {
+  QuadsOnSurface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int threads)
+      : quads_(quads), projector_(surface), threads_(threads), neighbours_(quads.V.rows()), incident_(quads.V.rows()) {
     const int nv = static_cast<int>(quads.V.rows());
     for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f) {
       const auto& face = quads.faces[f];
@@ -68,8 +80,72 @@ class QuadsOnSurface {
       list.erase(std::unique(list.begin(), list.end()), list.end());
     }
     normal_.assign(nv, Eigen::Vector3d::Zero());
-    for (int v = 0; v < nv; ++v)
-      if (!incident_[v].empty()) normal_[v] = projector_.normal_at(projector_.closest_point(position(v)));
+    util::parallel_for(
+        nv, threads_,
+        [&](long v) {
+          if (!incident_[v].empty()) normal_[v] = projector_.normal_at(projector_.closest_point(position(v)));
+        },
+        kQueryChunk);
+    // Level by level, blocks of about kBlockVertices of the vertices no
+    // earlier level took, grown breadth first along their edges from the
+    // lowest one not in a block yet; a level takes the vertices whose quads
+    // have no such vertex in another block. The last level takes the rest,
+    // as one block.
+    level_.assign(nv, 0);
+    block_.assign(nv, 0);
+    std::vector<char> open(nv, 1);
+    std::vector<int> grown(nv, -1), queue;
+    for (int level = 0, left = nv; left > 0; ++level) {
+      if (level == kLevels - 1) {
+        for (int v = 0; v < nv; ++v)
+          if (open[v]) level_[v] = level, block_[v] = 0;
+        blocks_.push_back(1);
+        break;
+      }
+      int blocks = 0;
+      for (int seed = 0; seed < nv; ++seed) {
+        if (!open[seed] || grown[seed] >= 0) continue;
+        queue.assign(1, seed);
+        grown[seed] = blocks;
+        for (std::size_t i = 0; i < queue.size() && queue.size() < kBlockVertices; ++i)
+          for (int w : neighbours_[queue[i]])
+            if (open[w] && grown[w] < 0 && queue.size() < kBlockVertices) {
+              grown[w] = blocks;
+              queue.push_back(w);
+            }
+        ++blocks;
+      }
+      std::vector<int> taken;
+      for (int v = 0; v < nv; ++v) {
+        if (!open[v]) continue;
+        bool inner = true;
+        for (int f : incident_[v])
+          for (int w : quads.faces[f]) inner = inner && (!open[w] || grown[w] == grown[v]);
+        if (inner) taken.push_back(v);
+      }
+      for (int v : taken) open[v] = 0, level_[v] = level, block_[v] = grown[v];
+      for (int v = 0; v < nv; ++v) grown[v] = -1;
+      left -= static_cast<int>(taken.size());
+      blocks_.push_back(blocks);
+    }
+  }
+
+  // visit(v) for every v of `active`, level by level, the blocks of a level
+  // in parallel and the vertices of a block in index order. A visit reads
+  // and moves only v and the quads around it, which no vertex of another
+  // block of its level has, so the outcome does not depend on the thread
+  // count. Returns what each visit returned, in the order of `active`.
+  template <class Visit>
+  auto visit_independently(const std::vector<int>& active, const Visit& visit) {
+    std::vector<decltype(visit(0))> outcomes(active.size());
+    std::vector<std::vector<std::vector<std::size_t>>> members(blocks_.size());
+    for (std::size_t level = 0; level < blocks_.size(); ++level) members[level].resize(blocks_[level]);
+    for (std::size_t i = 0; i < active.size(); ++i) members[level_[active[i]]][block_[active[i]]].push_back(i);
+    for (const auto& level : members)
+      util::parallel_for(static_cast<long>(level.size()), threads_, [&](long b) {
+        for (std::size_t i : level[b]) outcomes[i] = visit(active[i]);
+      });
+    return outcomes;
   }
 
   int vertices() const { return static_cast<int>(quads_.V.rows()); }
@@ -164,15 +240,22 @@ class QuadsOnSurface {
   void assign_surface_points(const mesh::TriMesh& surface) {
     const quality::Triangulation split = quality::split_faces(quads_);
     const quality::TriangleBvh bvh(quads_.V, split.triangles);
-    assigned_.assign(quads_.faces.size(), {});
-    auto assign = [&](const Eigen::Vector3d& q) {
-      assigned_[split.face_of_triangle[bvh.closest_point(q).triangle]].push_back(q);
-    };
-    for (int i = 0; i < surface.num_vertices(); ++i) assign(surface.position(i));
+    const int nv = surface.num_vertices();
+    std::vector<Eigen::Vector3d> points(nv + surface.num_faces());
+    for (int i = 0; i < nv; ++i) points[i] = surface.position(i);
     for (int f = 0; f < surface.num_faces(); ++f)
-      assign((surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) + surface.position(surface.F()(f, 2))) / 3.0);
+      points[nv + f] = (surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) +
+                        surface.position(surface.F()(f, 2))) / 3.0;
+    std::vector<int> nearest(points.size());
+    util::parallel_for(
+        static_cast<long>(points.size()), threads_,
+        [&](long i) { nearest[i] = split.face_of_triangle[bvh.closest_point(points[i]).triangle]; }, kQueryChunk);
+    assigned_.assign(quads_.faces.size(), {});
+    for (std::size_t i = 0; i < points.size(); ++i) assigned_[nearest[i]].push_back(points[i]);
     chord_.resize(quads_.faces.size());
-    for (int f = 0; f < static_cast<int>(quads_.faces.size()); ++f) chord_[f] = chord_of(f);
+    util::parallel_for(
+        static_cast<long>(quads_.faces.size()), threads_, [&](long f) { chord_[f] = chord_of(static_cast<int>(f)); },
+        kQueryChunk);
   }
 
   // The largest distance closeness() measures anywhere on the mesh.
@@ -256,23 +339,22 @@ class QuadsOnSurface {
   // than before, or than `tolerance`. An input point's distance before is to
   // the quad it is assigned to: it bounds its distance to the whole quad
   // mesh, and no move can raise that bound above `tolerance` unnoticed.
-  bool no_further(int v, const Closeness& after, double tolerance) const {
+  bool no_further(int v, const Closeness& before, const Closeness& after, double tolerance) const {
     const std::vector<int>& faces = incident_[v];
     for (std::size_t i = 0; i < faces.size(); ++i)
-      if (after.chord[i] > std::max(chord_before_[i], tolerance)) return false;
-    std::size_t j = 0;
-    for (int f : faces)
-      for (std::size_t a = 0; a < assigned_[f].size(); ++a, ++j)
-        if (after.input[j] > std::max(input_before_[j], tolerance)) return false;
+      if (after.chord[i] > std::max(before.chord[i], tolerance)) return false;
+    for (std::size_t j = 0; j < after.input.size(); ++j)
+      if (after.input[j] > std::max(before.input[j], tolerance)) return false;
     return true;
   }
-  // Records the state around v that a move will be judged against.
-  void remember(int v) {
-    chord_before_.clear();
-    for (int f : incident_[v]) chord_before_.push_back(chord_[f]);
-    input_before_.clear();
+  // The state around v that a move will be judged against: the cached
+  // chords, and each input point's distance to the quad it is assigned to.
+  Closeness remember(int v) const {
+    Closeness c;
+    for (int f : incident_[v]) c.chord.push_back(chord_[f]);
     for (int f : incident_[v])
-      for (const Eigen::Vector3d& q : assigned_[f]) input_before_.push_back(distance_to_quad(q, f));
+      for (const Eigen::Vector3d& q : assigned_[f]) c.input.push_back(distance_to_quad(q, f));
+    return c;
   }
   // After a kept move: every input point around v answers to its nearest quad.
   void reassign(int v, const Closeness& kept) {
@@ -338,22 +420,27 @@ class QuadsOnSurface {
 
   mesh::PolygonSoup& quads_;
   const quality::SurfaceProjector projector_;
+  const int threads_;
   std::vector<std::vector<int>> neighbours_, incident_;
   std::vector<Eigen::Vector3d> normal_;
   std::vector<std::vector<Eigen::Vector3d>> assigned_;  // per quad, see assign_surface_points()
   std::vector<double> chord_;                            // per quad, see assign_surface_points()
-  std::vector<double> chord_before_, input_before_;     // see remember()
+  std::vector<int> level_, block_;                       // per vertex, see visit_independently()
+  std::vector<int> blocks_;                              // per level
 };
 
 }  // namespace
 
-SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, double step) {
+SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads,
+                                  double step) {
   SmoothingResult result;
-  QuadsOnSurface on(surface, quads);
+  QuadsOnSurface on(surface, quads, threads);
   const int nv = on.vertices();
   // Defects per face, kept up to date as vertices move (a move changes only the faces around it).
   std::vector<int> face_defects(quads.faces.size());
-  for (std::size_t f = 0; f < face_defects.size(); ++f) face_defects[f] = on.shape_of({static_cast<int>(f)}).defects;
+  util::parallel_for(
+      static_cast<long>(face_defects.size()), threads,
+      [&](long f) { face_defects[f] = on.shape_of({static_cast<int>(f)}).defects; }, kQueryChunk);
   auto total_defects = [&] {
     long total = 0;
     for (int d : face_defects) total += d;
@@ -417,9 +504,9 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
   return result;
 }
 
-FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
+FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads) {
   FittingResult result;
-  QuadsOnSurface on(surface, quads);
+  QuadsOnSurface on(surface, quads, threads);
   on.assign_surface_points(surface);
   result.largest_before = on.largest_deviation();
   // The vertices of the stray quads among `faces`, in index order.
@@ -431,41 +518,46 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     return vertices;
   };
+  // Moves v as fitting does; whether it moved.
+  auto fit = [&](int v) -> char {
+    if (on.neighbours(v).empty()) return false;
+    const auto [target, distance] = on.farthest_point(v);
+    if (distance <= kStrayFraction * on.mean_edge(v)) return false;
+    const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+    const LocalShape before = on.shape_of(on.incident(v));
+    double best = on.largest_around(v);
+    Eigen::Vector3d best_point = p, best_normal = old_normal;
+    QuadsOnSurface::Closeness kept;
+    // Onto the stray point itself, or the surface half or a quarter of the way there.
+    for (double fraction : {1.0, 0.5, 0.25}) {
+      on.move(v, p, fraction * (target - p));
+      const LocalShape after = on.shape_of(on.incident(v));
+      if (after.defects > before.defects || after.worst < std::min(before.worst, kFittingJacobian)) continue;
+      QuadsOnSurface::Closeness close = on.closeness(v);
+      if (close.largest() < best) {
+        best = close.largest();
+        best_point = on.position(v);
+        best_normal = on.normal(v);
+        kept = std::move(close);
+      }
+    }
+    on.place(v, best_point, best_normal);
+    if (kept.chord.empty()) return false;
+    on.reassign(v, kept);
+    return true;
+  };
   std::vector<int> all_faces(quads.faces.size());
   std::iota(all_faces.begin(), all_faces.end(), 0);
   // The first sweep visits every stray quad; later ones only those around a moved vertex.
   std::vector<int> active = stray_vertices(all_faces);
   for (; result.sweeps < sweeps && !active.empty(); ++result.sweeps) {
+    const std::vector<char> moved = on.visit_independently(active, fit);
     std::vector<int> touched;
-    for (int v : active) {
-      if (on.neighbours(v).empty()) continue;
-      const auto [target, distance] = on.farthest_point(v);
-      if (distance <= kStrayFraction * on.mean_edge(v)) continue;
-      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
-      const LocalShape before = on.shape_of(on.incident(v));
-      double best = on.largest_around(v);
-      Eigen::Vector3d best_point = p, best_normal = old_normal;
-      QuadsOnSurface::Closeness kept;
-      // Onto the stray point itself, or the surface half or a quarter of the way there.
-      for (double fraction : {1.0, 0.5, 0.25}) {
-        on.move(v, p, fraction * (target - p));
-        const LocalShape after = on.shape_of(on.incident(v));
-        if (after.defects > before.defects || after.worst < std::min(before.worst, kFittingJacobian)) continue;
-        QuadsOnSurface::Closeness close = on.closeness(v);
-        if (close.largest() < best) {
-          best = close.largest();
-          best_point = on.position(v);
-          best_normal = on.normal(v);
-          kept = std::move(close);
-        }
-      }
-      on.place(v, best_point, best_normal);
-      if (!kept.chord.empty()) {
-        on.reassign(v, kept);
+    for (std::size_t i = 0; i < active.size(); ++i)
+      if (moved[i]) {
         ++result.moves;
-        touched.insert(touched.end(), on.incident(v).begin(), on.incident(v).end());
+        touched.insert(touched.end(), on.incident(active[i]).begin(), on.incident(active[i]).end());
       }
-    }
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     active = stray_vertices(touched);
@@ -474,9 +566,9 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
   return result;
 }
 
-FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
+FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads) {
   FairingResult result;
-  QuadsOnSurface on(surface, quads);
+  QuadsOnSurface on(surface, quads, threads);
   on.assign_surface_points(surface);
   const int nv = on.vertices();
   long corners = 0;
@@ -487,56 +579,55 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
   result.angle_rms_before = rms_degrees(energy);
 
   const double largest = on.largest_deviation();
+  // Moves v as fairing does; the change of the angle energy if it moved.
+  auto fair = [&](int v) -> std::optional<double> {
+    if (on.neighbours(v).empty()) return std::nullopt;
+    const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+    const LocalShape before = on.shape_of(on.incident(v));
+    const LocalShape corners_before = on.shape_of(on.incident(v), false);
+    // The moves that lower the angle energy without a new inverted corner
+    // or a worse corner, lowest energy first; the first of them that makes
+    // no flipped face and keeps the quads close to the surface is made
+    // (both cost closest-point queries, so they are asked last and of as
+    // few as possible).
+    std::vector<std::pair<double, Eigen::Vector3d>> improving;
+    std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, 0.5, true);
+    for (const Eigen::Vector3d& move : on.newton_moves(v)) moves.push_back(move);
+    for (const Eigen::Vector3d& move : moves) {
+      on.move(v, p, move);
+      const LocalShape after = on.shape_of(on.incident(v), false);
+      if (after.defects <= corners_before.defects && after.worst >= std::min(before.worst, kAcceptableJacobian) &&
+          after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
+        improving.emplace_back(after.angle_energy, move);
+    }
+    on.place(v, p, old_normal);
+    if (improving.empty()) return std::nullopt;
+    std::stable_sort(improving.begin(), improving.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const QuadsOnSurface::Closeness close_before = on.remember(v);
+    const double tolerance = std::min(kFairingTolerance * on.mean_edge(v), largest);
+    for (const auto& [energy_after, move] : improving) {
+      on.move(v, p, move);
+      if (on.shape_of(on.incident(v)).defects > before.defects) continue;
+      QuadsOnSurface::Closeness close = on.closeness(v);
+      if (on.no_further(v, close_before, close, tolerance)) {
+        on.reassign(v, close);
+        return energy_after - before.angle_energy;
+      }
+    }
+    on.place(v, p, old_normal);
+    return std::nullopt;
+  };
   std::vector<int> active(nv);
-  for (int v = 0; v < nv; ++v) active[v] = v;
+  std::iota(active.begin(), active.end(), 0);
   std::vector<char> queued(nv, 0);
   for (; result.sweeps < sweeps && !active.empty(); ++result.sweeps) {
+    const std::vector<std::optional<double>> change = on.visit_independently(active, fair);
     std::vector<int> next;
-    for (int v : active) {
-      if (on.neighbours(v).empty()) continue;
-      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
-      const LocalShape before = on.shape_of(on.incident(v));
-      const LocalShape corners_before = on.shape_of(on.incident(v), false);
-      // The moves that lower the angle energy without a new inverted corner
-      // or a worse corner, lowest energy first; the first of them that makes
-      // no flipped face and keeps the quads close to the surface is made
-      // (both cost closest-point queries, so they are asked last and of as
-      // few as possible).
-      std::vector<std::pair<double, Eigen::Vector3d>> improving;
-      std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, 0.5, true);
-      for (const Eigen::Vector3d& move : on.newton_moves(v)) moves.push_back(move);
-      for (const Eigen::Vector3d& move : moves) {
-        on.move(v, p, move);
-        const LocalShape after = on.shape_of(on.incident(v), false);
-        if (after.defects <= corners_before.defects &&
-            after.worst >= std::min(before.worst, kAcceptableJacobian) &&
-            after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
-          improving.emplace_back(after.angle_energy, move);
-      }
-      on.place(v, p, old_normal);
-      if (improving.empty()) continue;
-      std::stable_sort(improving.begin(), improving.end(),
-                       [](const auto& a, const auto& b) { return a.first < b.first; });
-      on.remember(v);
-      const double tolerance = std::min(kFairingTolerance * on.mean_edge(v), largest);
-      bool found = false;
-      for (const auto& [energy_after, move] : improving) {
-        on.move(v, p, move);
-        if (on.shape_of(on.incident(v)).defects > before.defects) continue;
-        QuadsOnSurface::Closeness close = on.closeness(v);
-        if (on.no_further(v, close, tolerance)) {
-          on.reassign(v, close);
-          energy += energy_after - before.angle_energy;
-          found = true;
-          break;
-        }
-      }
-      if (!found) {
-        on.place(v, p, old_normal);
-        continue;
-      }
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      if (!change[i]) continue;
+      energy += *change[i];
       ++result.moves;
-      for (int f : on.incident(v))
+      for (int f : on.incident(active[i]))
         for (int w : quads.faces[f])
           if (!queued[w]) {
             queued[w] = 1;

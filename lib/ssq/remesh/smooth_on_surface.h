@@ -29,14 +29,15 @@ struct SmoothingResult {
 };
 
 // \pre quads: faces of 4 vertices lying on (or near) `surface`.
-// Deterministic: the sweeps visit vertices in index order.
+// Deterministic: the sweeps visit vertices in index order (only the first
+// count of defects is shared out among `threads`).
 SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps,
-                                  double step = 0.5);
+                                  int threads = 1, double step = 0.5);
 
 // Fitting: where a quad, or an input vertex or face centroid answering to it,
 // lies further than 0.2 × the quad's mean edge length from the other surface
 // (a horn tip or a crease the grid steps over, not the sagitta of sampling a
-// smooth surface), each vertex of that quad in index order tries to move onto
+// smooth surface), each vertex of that quad (in block order, below) tries to move onto
 // the furthest input point among its quads, or onto the surface half or a
 // quarter of the way there, and makes the move that brings the furthest
 // point or quad around it (both ways, as fairing measures them) nearest,
@@ -52,8 +53,13 @@ struct FittingResult {
   double largest_after = 0;   // ... and after
 };
 
-// \pre as smooth_on_surface. Deterministic.
-FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps);
+// Block order: blocks of about 512 vertices grown along the edges, the
+// vertices whose quads reach no other block visited first, a block per
+// thread and each in index order, then likewise for the vertices left (three
+// levels, then the rest in index order). Vertices of two blocks share no
+// quad, so the result does not depend on the number of threads.
+// \pre as smooth_on_surface. Deterministic, whatever `threads`.
+FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads = 1);
 
 // Fairing: greedy descent of the corner-angle energy Σ (angle − 90°)² (the
 // quantity whose mean ssq-quality reports as angle σ² when the mean angle is
@@ -61,7 +67,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
 // (and half way to) the point that makes its quads parallelograms, and the
 // Newton step of the energy around the vertex (and half of it: the only move
 // that straightens a shear spread evenly over many quads, where every vertex
-// is already at its neighbours' mean), in index order; later sweeps revisit
+// is already at its neighbours' mean), in block order; later sweeps revisit
 // only the vertices around a moved one. Of the moves that lower the energy
 // around a vertex by more than 10⁻⁵ rad² per corner without a new defect or a
 // corner worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
@@ -79,7 +85,7 @@ struct FairingResult {
   double angle_rms_after = 0;   // ... and after
 };
 
-// \pre as smooth_on_surface. Deterministic.
-FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps);
+// \pre as smooth_on_surface. Deterministic, whatever `threads`.
+FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads = 1);
 
 }  // namespace ssq::remesh

@@ -1,15 +1,14 @@
 #include "ssq/select/select_complex.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "ssq/complex/quasi_dual.h"
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/morse/morse_smale.h"
 #include "ssq/param/relax.h"
 #include "ssq/util/errors.h"
+#include "ssq/util/parallel.h"
 
 namespace ssq::select {
 namespace {
@@ -32,19 +31,6 @@ bool has_valence_two_node(const complex::Complex& c) {
   for (int valence : c.node_valences())
     if (valence < 3) return true;
   return false;
-}
-
-// Runs job(i) for i in [0, n) on `threads` threads; results are written by index, so the order is deterministic.
-template <typename Job>
-void parallel_for(int n, int threads, const Job& job) {
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) job(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
 }
 
 }  // namespace
@@ -80,11 +66,11 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
   if (vectors.empty())
     for (int i = 0; i < eigs.eigenvalues.size(); ++i)
       if (!(eigs.which == "smallest" && i == 0)) vectors.push_back(i);  // the constant has no complex
-  const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = util::thread_count(options.threads);
 
   // Complexes first (cheap), then relaxation of the most promising ones.
   std::vector<Work> work(2 * vectors.size());
-  parallel_for(static_cast<int>(vectors.size()), threads, [&](int i) {
+  util::parallel_for(static_cast<int>(vectors.size()), threads, [&](int i) {
     const int index = vectors[i];
     const Eigen::VectorXd f = spectral::eigenvector(eigs, index, fingerprint, eigs_source);
     const std::vector<double> values(f.data(), f.data() + f.size());
@@ -131,7 +117,7 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
   for (std::size_t first = 0; first < order_to_relax.size() && (!options.target_patches || relaxed < options.max_candidates);
        first += batch) {
     const int count = std::min<int>(batch, static_cast<int>(order_to_relax.size() - first));
-    parallel_for(count, threads, [&](int j) {
+    util::parallel_for(count, threads, [&](int j) {
       Work& w = work[order_to_relax[first + j]];
       try {
         param::RelaxOptions relax_options;

@@ -35,8 +35,11 @@ TEST_CASE("smoothing on the surface repairs inverted corners and keeps vertices 
   const Eigen::Vector3d folded = Eigen::Vector3d(quads.V.row(w)) * 1.6 - Eigen::Vector3d(quads.V.row(v)) * 0.6;
   quads.V.row(v) = folded.normalized().transpose();
   REQUIRE(inverted_on_sphere(quads) > 0);
+  mesh::PolygonSoup in_parallel = quads;
 
   const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
+  remesh::smooth_on_surface(sphere, in_parallel, 10, 3);
+  CHECK(in_parallel.V == quads.V);
   CHECK(result.defects_before > 0);
   CHECK(result.defects_after == 0);
   CHECK(inverted_on_sphere(quads) == 0);
@@ -124,13 +127,18 @@ TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the qua
   }
 }
 
-TEST_CASE("fairing is deterministic and stops when no move lowers the angle energy", "[remesh]") {
+TEST_CASE("fairing is deterministic whatever the thread count and stops when no move lowers the angle energy",
+          "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(4);
-  mesh::PolygonSoup first = jittered_cube_sphere(sphere, 6), second = first;
+  mesh::PolygonSoup first = jittered_cube_sphere(sphere, 6), second = first, third = first;
   const remesh::FairingResult a = remesh::fair_on_surface(sphere, first, 1000);
   const remesh::FairingResult b = remesh::fair_on_surface(sphere, second, 1000);
+  const remesh::FairingResult c = remesh::fair_on_surface(sphere, third, 1000, 3);
   CHECK(first.V == second.V);
+  CHECK(first.V == third.V);
   CHECK(a.sweeps == b.sweeps);
+  CHECK(a.sweeps == c.sweeps);
+  CHECK(a.moves == c.moves);
   CHECK(a.sweeps < 1000);  // converged: a sweep moved nothing
   // Faired again, nothing moves.
   const mesh::Vertices faired = first.V;
@@ -188,8 +196,11 @@ TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads v
     quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
   const auto faces = quads.faces;
   const quality::QualityReport before = measure_valid(surface, quads);
+  mesh::PolygonSoup in_parallel = quads;
 
   const remesh::FittingResult result = remesh::fit_to_surface(surface, quads, 10);
+  CHECK(remesh::fit_to_surface(surface, in_parallel, 10, 3).moves == result.moves);
+  CHECK(in_parallel.V == quads.V);
   const quality::QualityReport after = quality::measure_quality(surface, quads);
   INFO("Hausdorff " << before.hausdorff << " -> " << after.hausdorff << ", " << result.moves << " moves");
   CHECK(result.moves > 0);
@@ -205,4 +216,39 @@ TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads v
   const mesh::Vertices placed = on_sphere.V;
   CHECK(remesh::fit_to_surface(sphere, on_sphere, 10).moves == 0);
   CHECK(on_sphere.V == placed);
+}
+
+TEST_CASE("fitting and fairing move a large grid the same way on any thread count", "[remesh]") {
+  // A jittered 20 × 20 × 6 cube sphere (2402 vertices: several blocks of the
+  // parallel sweeps) over a sphere with a narrow bump under every face of
+  // the cube, so that fitting moves vertices in many blocks too.
+  const mesh::TriMesh round = mesh::make_icosphere(6);
+  mesh::Vertices bumped = round.V();
+  const Eigen::Vector3d tops[] = {{1, 0.1, 0.05}, {-1, 0.05, 0.1}, {0.1, 1, 0.05},
+                                  {0.05, -1, 0.1}, {0.1, 0.05, 1}, {0.05, 0.1, -1}};
+  for (int i = 0; i < bumped.rows(); ++i) {
+    const Eigen::Vector3d p = bumped.row(i).transpose();
+    double lift = 1;
+    for (const Eigen::Vector3d& top : tops) lift += 0.1 * std::exp(-(p - top.normalized()).squaredNorm() / 0.001);
+    bumped.row(i) = (p * lift).transpose();
+  }
+  const mesh::TriMesh surface(bumped, round.F());
+  const quality::SurfaceProjector projector(surface);
+  mesh::PolygonSoup serial = jittered_cube_sphere(round, 20);
+  for (int v = 0; v < serial.V.rows(); ++v)
+    serial.V.row(v) = projector.closest_point(Eigen::Vector3d(serial.V.row(v).transpose())).point.transpose();
+  mesh::PolygonSoup parallel = serial;
+
+  const remesh::FittingResult fit_serial = remesh::fit_to_surface(surface, serial, 10, 1);
+  const remesh::FittingResult fit_parallel = remesh::fit_to_surface(surface, parallel, 10, 3);
+  CHECK(fit_serial.moves > 0);
+  CHECK(fit_parallel.moves == fit_serial.moves);
+  CHECK(parallel.V == serial.V);
+
+  const remesh::FairingResult fair_serial = remesh::fair_on_surface(surface, serial, 5, 1);
+  const remesh::FairingResult fair_parallel = remesh::fair_on_surface(surface, parallel, 5, 3);
+  CHECK(fair_serial.moves > 0);
+  CHECK(fair_parallel.moves == fair_serial.moves);
+  CHECK(fair_parallel.angle_rms_after == fair_serial.angle_rms_after);
+  CHECK(parallel.V == serial.V);
 }
