@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
   app->add_option("--fit", fit_sweeps,
-                  "Sweeps of fitting: vertices of quads that step over a feature (further than 0.2 edge from the input, "
+                  "Sweeps (per pass) of fitting: vertices of quads that step over a feature (further than 0.2 edge from the input, "
                   "or leaving input points that far) moved onto it, on the input surface (0: off)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));

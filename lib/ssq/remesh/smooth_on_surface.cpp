@@ -41,6 +41,13 @@ constexpr double kStrayFraction = 0.2;
 // stands steeply over its neighbours, whose corners, seen along their own
 // normals, narrow (0.2: projected angles between 11.5° and 168.5°).
 constexpr double kFittingJacobian = 0.2;
+// ... and in a second pass, at the moved vertex itself: on the tip of a horn
+// narrower than a quad, the vertex's own corners, seen along the tip's
+// normal, are that narrow (0.02: projected angles above about 1°), still
+// valid, and the horn is no longer cut off. Only a second pass: allowed
+// from the start, such moves take the place of better ones (fandisk's
+// Hausdorff distance 1.2 -> 1.6 % instead of 0.7 %).
+constexpr double kTipJacobian = 0.02;
 // Vertices of a block, in which fitting and fairing move vertices one after
 // the other while other threads move those of other blocks: small enough
 // for many blocks to share out, large enough that a sweep still carries a
@@ -56,6 +63,8 @@ constexpr long kQueryChunk = 1024;
 struct LocalShape {
   int defects = 0;                                          // inverted corners + flipped faces
   double worst = std::numeric_limits<double>::infinity();   // smallest corner scaled Jacobian
+  double worst_at_centre = std::numeric_limits<double>::infinity();  // ... of the corners at `centre`
+  double worst_elsewhere = std::numeric_limits<double>::infinity();  // ... of the others
   double angle_energy = 0;                                  // Σ (corner angle − 90°)², radians²
   int corners = 0;
 };
@@ -373,7 +382,7 @@ class QuadsOnSurface {
   // flipped faces (as ssq-quality decides them) among `faces`, their worst
   // corner and angle energy; without flips, corners only and no
   // closest-point query.
-  LocalShape shape_of(const std::vector<int>& faces, bool with_flips = true) const {
+  LocalShape shape_of(const std::vector<int>& faces, bool with_flips = true, int centre = -1) const {
     LocalShape s;
     for (int f : faces) {
       const auto& face = quads_.faces[f];
@@ -386,6 +395,8 @@ class QuadsOnSurface {
         const double jacobian = lengths > 0 ? cross.dot(normal_[face[k]]) / lengths : 0.0;
         s.defects += jacobian <= 0;
         s.worst = std::min(s.worst, jacobian);
+        double& worst_here = face[k] == centre ? s.worst_at_centre : s.worst_elsewhere;
+        worst_here = std::min(worst_here, jacobian);
         const double deviation = std::atan2(cross.norm(), e1.dot(e2)) - kRightAngle;
         s.angle_energy += deviation * deviation;
         ++s.corners;
@@ -519,20 +530,23 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
     return vertices;
   };
   // Moves v as fitting does; whether it moved.
+  double centre_limit = kFittingJacobian;
   auto fit = [&](int v) -> char {
     if (on.neighbours(v).empty()) return false;
     const auto [target, distance] = on.farthest_point(v);
     if (distance <= kStrayFraction * on.mean_edge(v)) return false;
     const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
-    const LocalShape before = on.shape_of(on.incident(v));
+    const LocalShape before = on.shape_of(on.incident(v), true, v);
     double best = on.largest_around(v);
     Eigen::Vector3d best_point = p, best_normal = old_normal;
     QuadsOnSurface::Closeness kept;
     // Onto the stray point itself, or the surface half or a quarter of the way there.
     for (double fraction : {1.0, 0.5, 0.25}) {
       on.move(v, p, fraction * (target - p));
-      const LocalShape after = on.shape_of(on.incident(v));
-      if (after.defects > before.defects || after.worst < std::min(before.worst, kFittingJacobian)) continue;
+      const LocalShape after = on.shape_of(on.incident(v), true, v);
+      if (after.defects > before.defects ||
+          after.worst_elsewhere < std::min(before.worst, kFittingJacobian) ||
+          after.worst_at_centre < std::min(before.worst, centre_limit)) continue;
       QuadsOnSurface::Closeness close = on.closeness(v);
       if (close.largest() < best) {
         best = close.largest();
@@ -548,19 +562,23 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
   };
   std::vector<int> all_faces(quads.faces.size());
   std::iota(all_faces.begin(), all_faces.end(), 0);
-  // The first sweep visits every stray quad; later ones only those around a moved vertex.
-  std::vector<int> active = stray_vertices(all_faces);
-  for (; result.sweeps < sweeps && !active.empty(); ++result.sweeps) {
-    const std::vector<char> moved = on.visit_independently(active, fit);
-    std::vector<int> touched;
-    for (std::size_t i = 0; i < active.size(); ++i)
-      if (moved[i]) {
-        ++result.moves;
-        touched.insert(touched.end(), on.incident(active[i]).begin(), on.incident(active[i]).end());
-      }
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    active = stray_vertices(touched);
+  // The first sweep of a pass visits every stray quad; later ones only those around a moved vertex.
+  for (double limit : {kFittingJacobian, kTipJacobian}) {
+    centre_limit = limit;
+    std::vector<int> active = stray_vertices(all_faces);
+    for (int sweep = 0; sweep < sweeps && !active.empty(); ++sweep) {
+      ++result.sweeps;
+      const std::vector<char> moved = on.visit_independently(active, fit);
+      std::vector<int> touched;
+      for (std::size_t i = 0; i < active.size(); ++i)
+        if (moved[i]) {
+          ++result.moves;
+          touched.insert(touched.end(), on.incident(active[i]).begin(), on.incident(active[i]).end());
+        }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+      active = stray_vertices(touched);
+    }
   }
   result.largest_after = on.largest_deviation();
   return result;

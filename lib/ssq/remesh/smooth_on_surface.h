@@ -45,10 +45,13 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
 // no corner worse than min(before, scaled Jacobian 0.2): a vertex pulled
 // onto a feature stands steeply over its neighbours. Later sweeps visit only
 // the stray quads around a moved vertex; they stop when no vertex moves.
+// A second pass of up to `sweeps` sweeps then allows the moved vertex's own
+// corners down to min(before, 0.02), the others still to min(before, 0.2):
+// what a vertex on the tip of a horn narrower than a quad needs.
 // Connectivity is untouched.
 struct FittingResult {
   long moves = 0;
-  int sweeps = 0;
+  int sweeps = 0;  // over both passes
   double largest_before = 0;  // largest distance between the quads and the input, both ways, before ...
   double largest_after = 0;   // ... and after
 };

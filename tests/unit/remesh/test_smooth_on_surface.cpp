@@ -218,6 +218,35 @@ TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads v
   CHECK(on_sphere.V == placed);
 }
 
+TEST_CASE("fitting pulls a vertex onto the tip of a spike narrower than a quad", "[remesh]") {
+  // A unit sphere with a spike (height 0.6, width about a tenth of a quad
+  // edge) near a grid vertex of a cube sphere laid on it, like a horn
+  // between grid lines: a vertex on the tip stands so steeply over its
+  // neighbours that its own corners, seen along the tip's normal, are very
+  // narrow, which only the second pass of fitting allows.
+  const mesh::TriMesh round = mesh::make_icosphere(6);
+  mesh::PolygonSoup quads = test::quad_cube(8, 1.0);
+  const Eigen::Vector3d top = (Eigen::Vector3d(quads.V.row(quads.faces[27][0])) * 0.85 +
+                               Eigen::Vector3d(quads.V.row(quads.faces[27][2])) * 0.15).normalized();
+  mesh::Vertices spiked = round.V();
+  for (int i = 0; i < spiked.rows(); ++i) {
+    const Eigen::Vector3d p = spiked.row(i).transpose();
+    spiked.row(i) = (p * (1 + 0.6 * std::exp(-(p - top).squaredNorm() / 0.0005))).transpose();
+  }
+  const mesh::TriMesh surface(spiked, round.F());
+  const quality::SurfaceProjector projector(surface);
+  for (int v = 0; v < quads.V.rows(); ++v)
+    quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
+  const quality::QualityReport before = measure_valid(surface, quads);
+
+  const remesh::FittingResult result = remesh::fit_to_surface(surface, quads, 10);
+  const quality::QualityReport after = quality::measure_quality(surface, quads);
+  INFO("Hausdorff " << before.hausdorff << " -> " << after.hausdorff << ", " << result.moves << " moves");
+  CHECK(after.hausdorff < 0.35 * before.hausdorff);  // the first pass alone: 0.516 -> 0.515
+  CHECK(after.inverted_corners == 0);
+  CHECK(after.flipped_faces == 0);
+}
+
 TEST_CASE("fitting and fairing move a large grid the same way on any thread count", "[remesh]") {
   // A jittered 20 × 20 × 6 cube sphere (2402 vertices: several blocks of the
   // parallel sweeps) over a sphere with a narrow bump under every face of
