@@ -47,14 +47,19 @@ Eigen::Vector3d unit_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 }
 
 // Reduces per-sample squared distances to one direction's figures.
-OneSidedDistance summarise(const std::vector<double>& vertex_d2, const std::vector<double>& face_d2) {
+// vertex_point(i) and face_point(i): where the i-th vertex and face sample lie.
+template <class VertexPoint, class FacePoint>
+OneSidedDistance summarise(const std::vector<double>& vertex_d2, const std::vector<double>& face_d2,
+                           const VertexPoint& vertex_point, const FacePoint& face_point) {
   OneSidedDistance d;
   d.vertex_samples = static_cast<long>(vertex_d2.size());
   d.face_samples = static_cast<long>(face_d2.size());
   double largest = 0, sum = 0, sum_squares = 0;
-  for (double x : vertex_d2) largest = std::max(largest, x);
-  for (double x : face_d2) {
-    largest = std::max(largest, x);
+  for (std::size_t i = 0; i < vertex_d2.size(); ++i)
+    if (vertex_d2[i] > largest) largest = vertex_d2[i], d.farthest = vertex_point(i);
+  for (std::size_t i = 0; i < face_d2.size(); ++i) {
+    const double x = face_d2[i];
+    if (x > largest) largest = x, d.farthest = face_point(i);
     sum += std::sqrt(x);
     sum_squares += x;
   }
@@ -243,8 +248,12 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   util::parallel_for(static_cast<long>(input_samples.size()), threads,
                [&](long i) { input_face_d2[i] = quad_bvh.closest_point(input_samples[i].point).squared_distance; }, kQueryChunk);
 
-  r.quad_to_input = summarise(quad_vertex_d2, quad_face_d2);
-  r.input_to_quad = summarise(input_vertex_d2, input_face_d2);
+  r.quad_to_input = summarise(
+      quad_vertex_d2, quad_face_d2, [&](std::size_t i) { return row(Q, quad_vertices[i]); },
+      [&](std::size_t i) { return quad_samples[i].point; });
+  r.input_to_quad = summarise(
+      input_vertex_d2, input_face_d2, [&](std::size_t i) { return input.position(static_cast<int>(i)); },
+      [&](std::size_t i) { return input_samples[i].point; });
   r.hausdorff = std::max(r.quad_to_input.max, r.input_to_quad.max);
   r.rms = std::max(r.quad_to_input.rms, r.input_to_quad.rms);
   double error_sum = 0;

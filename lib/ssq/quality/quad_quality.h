@@ -31,6 +31,7 @@ struct OneSidedDistance {
   double max = 0;           // largest distance over vertex and face samples
   double mean = 0;          // mean distance over the face samples
   double rms = 0;           // sqrt(mean squared distance) over the face samples
+  Eigen::Vector3d farthest = Eigen::Vector3d::Zero();  // the sample of X at the largest distance
 };
 
 struct InputSummary {

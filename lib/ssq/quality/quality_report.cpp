@@ -17,6 +17,7 @@ io::Json one_sided(const OneSidedDistance& d, double diagonal) {
           {"max", d.max},
           {"mean", d.mean},
           {"rms", d.rms},
+          {"farthest", {d.farthest.x(), d.farthest.y(), d.farthest.z()}},
           {"max_relative", number_or_null(relative(d.max, diagonal))},
           {"rms_relative", number_or_null(relative(d.rms, diagonal))}};
 }
@@ -158,6 +159,9 @@ std::string format_report_text(const QualityReport& r, const std::string& input_
   out += printf_string("             quad->input max %.6g rms %.6g, input->quad max %.6g rms %.6g (%ld + %ld samples)\n",
                        r.quad_to_input.max, r.quad_to_input.rms, r.input_to_quad.max, r.input_to_quad.rms,
                        r.quad_to_input.face_samples, r.input_to_quad.face_samples);
+  out += printf_string("             furthest: quad point (%.6g, %.6g, %.6g), input point (%.6g, %.6g, %.6g)\n",
+                       r.quad_to_input.farthest.x(), r.quad_to_input.farthest.y(), r.quad_to_input.farthest.z(),
+                       r.input_to_quad.farthest.x(), r.input_to_quad.farthest.y(), r.input_to_quad.farthest.z());
   auto efficiency_text = [](double e) { return std::isfinite(e) ? printf_string("%.4f", e) : std::string("undefined"); };
   out += "efficiency   L2 " + efficiency_text(r.l2_efficiency) + " (E = " +
          printf_string("%.6g", relative(r.rms, diagonal)) + "), L2,1 " + efficiency_text(r.l21_efficiency) +

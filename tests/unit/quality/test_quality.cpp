@@ -124,6 +124,10 @@ TEST_CASE("one reversed quad is reported flipped and inverted", "[quality]") {
 TEST_CASE("a quad mesh with a hole reports boundary edges and is not valid", "[quality]") {
   auto quad = test::quad_cube(8, 1.0);
   const auto input = mesh::make_icosphere(4);
+  Eigen::Vector3d hole = Eigen::Vector3d::Zero();
+  for (int v : quad.faces[30]) hole += quad.V.row(v).transpose();
+  const double edge = (quad.V.row(quad.faces[30][0]) - quad.V.row(quad.faces[30][1])).norm();
+  hole = hole.normalized();
   quad.faces.erase(quad.faces.begin() + 30);
   const auto r = quality::measure_quality(input, quad, few_samples());
   CHECK(r.quad.boundary_edges == 4);
@@ -138,6 +142,8 @@ TEST_CASE("a quad mesh with a hole reports boundary edges and is not valid", "[q
   CHECK(failures[0] == "4 boundary edges");
   // The hole is farther from the input than the faces around it.
   CHECK(r.input_to_quad.max > r.quad_to_input.max);
+  // ... and the input point furthest from the quads is in it.
+  CHECK((r.input_to_quad.farthest - hole).norm() < 0.5 * edge);
 }
 
 TEST_CASE("non-quad faces are reported", "[quality]") {
