@@ -91,6 +91,16 @@ for name in spot bob fandisk; do
             .[0].distance.hausdorff_relative <= 1.03 * .[1].distance.hausdorff_relative + 1e-6' \
     "$name.work/quality.json" unfaired.json >/dev/null ||
     fail "$name: fairing did not lower sigma at the same distance: $(jq -c -s '[.[].angles.sigma, .[].distance.hausdorff_relative]' "$name.work/quality.json" unfaired.json)"
+  # Fitting brings the quads no further from the input than the raw samples; on spot it reaches
+  # the horn tips, a quad wide, that the raw samples cut off (6.4 % of the diagonal away).
+  ssq-remesh -q "$mesh" "$name.work/param.json" --target-faces "$(jq .target_faces "$name.work/pipeline.json")" \
+    --fit 0 --fair 0 -o raw.obj
+  ssq-quality "$mesh" raw.obj --json >raw.json
+  gain=1.03
+  [ "$name" = spot ] && gain=0.5
+  jq -e -s --argjson gain "$gain" '.[0].distance.hausdorff_relative <= $gain * .[1].distance.hausdorff_relative + 1e-6' \
+    unfaired.json raw.json >/dev/null ||
+    fail "$name: fitting did not bring the quads nearer (x $gain): $(jq -c -s '[.[].distance.hausdorff_relative]' unfaired.json raw.json)"
 done
 no_leftovers
 echo "quads_shared: ok"
