@@ -9,12 +9,13 @@
 #include "ssq/select/band.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
+#include "ssq/util/parallel.h"
 
 int main(int argc, char** argv) {
   using namespace ssq;
   std::string mesh_path, eigs_path, output = "-", csv_output;
   std::optional<int> fine_vertices, target_patches, target_faces;
-  int density = 8;
+  int density = 8, threads = 0;
   bool dual = false;
 
   auto app = cli::make_app("ssq-band", "Critical-point counts of the low eigenfunctions (Fig. 4) and the band choice");
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   app->add_option("--density", density, "Preferred d × d quads per patch for --target-faces")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app->add_option("--threads", threads, "Threads building the complexes (0: all cores); the table does not depend on it")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   app->add_flag("--dual", dual, "Count quasi-dual patches (#saddle) instead of primal ones (2·#saddle) for the choice");
 
   return cli::run(*app, argc, argv, [&] {
@@ -49,7 +53,8 @@ int main(int argc, char** argv) {
     const int target = target_patches ? *target_patches
                                       : select::target_patches(faces, density, mesh.euler_characteristic(), dual);
     log::Progress progress("band");
-    const select::BandTable table = select::band_table(mesh, eigs, io::display_name(eigs_path), vertex_fraction);
+    const select::BandTable table = select::band_table(mesh, eigs, io::display_name(eigs_path), vertex_fraction, 1, {},
+                                                         util::thread_count(threads));
     progress.done(std::to_string(table.rows.size()) + " complexes");
     io::Json document = io::document_header(
         "band", 1, "ssq-band",

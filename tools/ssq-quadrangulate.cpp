@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 200))
       ->capture_default_str();
 
-  app->add_option("--threads", options.threads, "Threads for ssq-select, ssq-remesh and ssq-quality, and candidates relaxed at once (0: all cores); the result does not depend on it")
+  app->add_option("--threads", options.threads, "Threads for ssq-band, ssq-select, ssq-remesh and ssq-quality, and candidates relaxed at once (0: all cores); the result does not depend on it")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
 

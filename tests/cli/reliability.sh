@@ -26,7 +26,8 @@ expect_killed() {
   local status=0
   wait "$1" || status=$?
   [ "$status" -gt 128 ] || fail "ssq-quadrangulate killed by SIGTERM exited $status"
-  sleep 0.5
+  # The stage got the signal before the driver died; give it up to 5 s to go.
+  for _ in $(seq 100); do pgrep -f "$2" >/dev/null || break; sleep 0.05; done
   ! pgrep -f "$2" >/dev/null || fail "a stage of the killed driver is still running: $(pgrep -af "$2")"
   [ ! -e "$3" ] || fail "output left by the killed driver"
   no_leftovers

@@ -44,8 +44,12 @@ void unregister_pending(int slot) {
 // atomics, so that the handler may read them.
 constexpr int kMaxChildren = 16;
 std::atomic<int> g_children[kMaxChildren];
+// Open SpawnWindows (on threads that block the signals, so never this one).
+std::atomic<int> g_spawning{0};
 
 extern "C" void remove_pending_and_reraise(int sig) {
+  while (g_spawning.load() > 0) {
+  }
   for (auto& child : g_children) {
     const int pid = child.load();
     if (pid > 0) kill(static_cast<pid_t>(pid), sig);
@@ -172,6 +176,20 @@ int forward_signals_to(int pid) {
 
 void stop_forwarding_signals(int slot) {
   if (slot >= 0) g_children[slot].store(0);
+}
+
+SpawnWindow::SpawnWindow() {
+  sigset_t block;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &previous_);
+  ++g_spawning;
+}
+
+SpawnWindow::~SpawnWindow() {
+  --g_spawning;
+  pthread_sigmask(SIG_SETMASK, &previous_, nullptr);  // a signal that came meanwhile is handled now
 }
 
 void install_cleanup_signal_handlers() {

@@ -2,6 +2,8 @@
 // Reading whole inputs and writing outputs atomically. "-" means stdin/stdout.
 #include <cstddef>
 #include <sstream>
+#include <signal.h>
+
 #include <string>
 
 namespace ssq::io {
@@ -49,5 +51,22 @@ void install_cleanup_signal_handlers();
 // returns; several children may be registered at once (thread-safe).
 int forward_signals_to(int pid);
 void stop_forwarding_signals(int slot);
+
+// While one exists, SIGINT and SIGTERM are blocked in this thread and the
+// handler, on whichever thread it runs, waits for it to end before passing
+// signals on: a child started in its lifetime and given to
+// forward_signals_to() cannot be missed by a signal arriving in between.
+// Start the child with previous_mask() as its signal mask.
+class SpawnWindow {
+ public:
+  SpawnWindow();
+  ~SpawnWindow();
+  SpawnWindow(const SpawnWindow&) = delete;
+  SpawnWindow& operator=(const SpawnWindow&) = delete;
+  const sigset_t& previous_mask() const { return previous_; }
+
+ private:
+  sigset_t previous_;
+};
 
 }  // namespace ssq::io

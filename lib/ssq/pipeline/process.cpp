@@ -30,12 +30,21 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const auto start = std::chrono::steady_clock::now();
   pid_t pid;
-  int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  int error = 0, signal_slot = -1;
+  {
+    // A driver killed by SIGINT or SIGTERM takes its running stage with it,
+    // even one it is starting at that moment.
+    const io::SpawnWindow window;
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setsigmask(&attributes, &window.previous_mask());
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+    error = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
+    posix_spawnattr_destroy(&attributes);
+    if (error == 0) signal_slot = io::forward_signals_to(pid);
+  }
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw IoError(argv[0] + ": cannot run: " + std::strerror(error));
-
-  // A driver killed by SIGINT or SIGTERM takes its running stage with it.
-  const int signal_slot = io::forward_signals_to(pid);
   int status = 0;
   struct rusage usage {};
   while (wait4(pid, &status, 0, &usage) < 0) {

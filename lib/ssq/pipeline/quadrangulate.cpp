@@ -225,7 +225,7 @@ struct BandSearch {
 // input (of the input itself when it has fewer than twice as many vertices),
 // their complexes' patch counts and the one nearest the target.
 BandSearch band_search(Runner& run, const std::string& input, int n, int target_faces, int density, int coarse_vertices,
-                       int pairs) {
+                       int pairs, int threads) {
   BandSearch band;
   band.multiresolution = n > 2 * coarse_vertices;
   band.pairs = std::min(pairs, (band.multiresolution ? coarse_vertices : n) - 1);
@@ -246,7 +246,7 @@ BandSearch band_search(Runner& run, const std::string& input, int n, int target_
   run.stage("band table (Fig. 4)", "ssq-band",
             {band_mesh, run.file("coarse.eigs.json"), "--fine-vertices", std::to_string(n), "--target-faces",
              std::to_string(target_faces), "--density", std::to_string(density), "--csv", run.file("band.csv"),
-             "-o", run.file("band.json")});
+             "--threads", std::to_string(threads), "-o", run.file("band.json")});
   band.table = io::read_document(run.file("band.json"), "band");
   return band;
 }
@@ -290,7 +290,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   Runner run(options, report, folder);
   // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
   BandSearch band = band_search(run, input, n, report.target_faces, options.preferred_density,
-                                  options.coarse_vertices, options.band_pairs);
+                                  options.coarse_vertices, options.band_pairs, options.threads);
   // The lowest 80 pairs may not reach the patch count a large target asks for
   // (a 35k-vertex bunny at d = 8 wants ~330 patches, pair 80 gives ~110): too
   // low a frequency leaves thin features such as ears without a node, and the
@@ -305,7 +305,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     if (pairs > band.pairs) {
       const int coarse = std::max(options.coarse_vertices,
                                   static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
-      band = band_search(run, input, n, report.target_faces, options.preferred_density, coarse, pairs);
+      band = band_search(run, input, n, report.target_faces, options.preferred_density, coarse, pairs, options.threads);
     }
   }
   report.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target

@@ -7,16 +7,22 @@
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/util/errors.h"
+#include "ssq/util/parallel.h"
 
 namespace ssq::select {
 
 BandTable band_table(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
-                     double vertex_fraction, int first_index, const morse::MorseSmaleOptions& options) {
+                     double vertex_fraction, int first_index, const morse::MorseSmaleOptions& options,
+                     int threads) {
   BandTable table;
   table.problem = eigs.problem;
   table.vertex_fraction = vertex_fraction;
   const std::string fingerprint = mesh::fingerprint(mesh);
-  for (int i = first_index; i < eigs.eigenvalues.size(); ++i) {
+  const int count = std::max(0, static_cast<int>(eigs.eigenvalues.size()) - first_index);
+  table.rows.resize(count);
+  // One complex per eigenvector, each row written by its own index.
+  util::parallel_for(count, threads, [&](long k) {
+    const int i = first_index + static_cast<int>(k);
     const Eigen::VectorXd f = spectral::eigenvector(eigs, i, fingerprint, eigs_source);
     const complex::Complex c = morse::morse_smale_complex(mesh, std::vector<double>(f.data(), f.data() + f.size()), options);
     BandRow row;
@@ -28,8 +34,8 @@ BandTable band_table(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs,
     row.dual_patches = row.counts.saddle;
     row.primal_patches = 2 * row.counts.saddle;
     row.threshold = c.simplification.threshold;
-    table.rows.push_back(row);
-  }
+    table.rows[k] = row;
+  });
   return table;
 }
 

@@ -33,9 +33,11 @@ struct BandTable {
 };
 
 // One row per eigenvector of `eigs` from `first_index` on (index 0, the
-// constant, has no complex). \pre eigs belongs to `mesh` (checked).
+// constant, has no complex), the complexes built on `threads` threads (the
+// table does not depend on it). \pre eigs belongs to `mesh` (checked).
 BandTable band_table(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
-                     double vertex_fraction, int first_index = 1, const morse::MorseSmaleOptions& options = {});
+                     double vertex_fraction, int first_index = 1, const morse::MorseSmaleOptions& options = {},
+                     int threads = 1);
 
 // The patch count to aim for when the final mesh should have `faces` quads at
 // about density² quads per patch. On a closed surface of Euler characteristic

@@ -3,6 +3,7 @@
 #include "morse/morse_fixtures.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/select/band.h"
+#include "ssq/util/errors.h"
 
 using namespace ssq;
 
@@ -20,7 +21,21 @@ TEST_CASE("band rows obey the Euler relation and grow with frequency", "[select]
     CHECK(table.rows.back().critical_points > 2 * table.rows.front().critical_points);
     const auto& chosen = select::choose_band(table, 40, false);
     for (const auto& row : table.rows) CHECK(std::abs(row.primal_patches - 40) >= std::abs(chosen.primal_patches - 40));
+    // Built on 3 threads, the same rows in the same order.
+    const auto parallel = select::band_table(m, eigs, "test", 1.0, 1, {}, 3);
+    REQUIRE(parallel.rows.size() == table.rows.size());
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+      CHECK(parallel.rows[i].index == table.rows[i].index);
+      CHECK(parallel.rows[i].critical_points == table.rows[i].critical_points);
+      CHECK(parallel.rows[i].threshold == table.rows[i].threshold);
+    }
   }
+}
+
+TEST_CASE("an eigen file of another mesh is refused from any thread", "[select]") {
+  const auto m = mesh::make_icosphere(3);
+  const auto eigs = test::smallest_eigen_file(mesh::make_icosphere(2), 9);
+  CHECK_THROWS_AS(select::band_table(m, eigs, "test", 1.0, 1, {}, 3), InputError);
 }
 
 TEST_CASE("standard-problem eigenvalues are mass-adjusted by the vertex fraction", "[select]") {
