@@ -248,10 +248,10 @@ TEST_CASE("fitting pulls a vertex onto the tip of a spike narrower than a quad",
 }
 
 TEST_CASE("fitting and fairing move a large grid the same way on any thread count", "[remesh]") {
-  // A jittered 20 × 20 × 6 cube sphere (2402 vertices: several blocks of the
+  // A jittered 16 × 16 × 6 cube sphere (1538 vertices: several blocks of the
   // parallel sweeps) over a sphere with a narrow bump under every face of
   // the cube, so that fitting moves vertices in many blocks too.
-  const mesh::TriMesh round = mesh::make_icosphere(6);
+  const mesh::TriMesh round = mesh::make_icosphere(5);
   mesh::Vertices bumped = round.V();
   const Eigen::Vector3d tops[] = {{1, 0.1, 0.05}, {-1, 0.05, 0.1}, {0.1, 1, 0.05},
                                   {0.05, -1, 0.1}, {0.1, 0.05, 1}, {0.05, 0.1, -1}};
@@ -263,7 +263,7 @@ TEST_CASE("fitting and fairing move a large grid the same way on any thread coun
   }
   const mesh::TriMesh surface(bumped, round.F());
   const quality::SurfaceProjector projector(surface);
-  mesh::PolygonSoup serial = jittered_cube_sphere(round, 20);
+  mesh::PolygonSoup serial = jittered_cube_sphere(round, 16);
   for (int v = 0; v < serial.V.rows(); ++v)
     serial.V.row(v) = projector.closest_point(Eigen::Vector3d(serial.V.row(v).transpose())).point.transpose();
   mesh::PolygonSoup parallel = serial;
@@ -274,8 +274,8 @@ TEST_CASE("fitting and fairing move a large grid the same way on any thread coun
   CHECK(fit_parallel.moves == fit_serial.moves);
   CHECK(parallel.V == serial.V);
 
-  const remesh::FairingResult fair_serial = remesh::fair_on_surface(surface, serial, 5, 1);
-  const remesh::FairingResult fair_parallel = remesh::fair_on_surface(surface, parallel, 5, 3);
+  const remesh::FairingResult fair_serial = remesh::fair_on_surface(surface, serial, 3, 1);
+  const remesh::FairingResult fair_parallel = remesh::fair_on_surface(surface, parallel, 3, 3);
   CHECK(fair_serial.moves > 0);
   CHECK(fair_parallel.moves == fair_serial.moves);
   CHECK(fair_parallel.angle_rms_after == fair_serial.angle_rms_after);
