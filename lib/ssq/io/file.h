@@ -1,9 +1,9 @@
 #pragma once
 // Reading whole inputs and writing outputs atomically. "-" means stdin/stdout.
-#include <cstddef>
-#include <sstream>
 #include <signal.h>
 
+#include <cstddef>
+#include <sstream>
 #include <string>
 
 namespace ssq::io {

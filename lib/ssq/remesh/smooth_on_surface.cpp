@@ -61,12 +61,13 @@ constexpr long kQueryChunk = 1024;
 
 // What a vertex move changes in the quads around it.
 struct LocalShape {
-  int defects = 0;                                          // inverted corners + flipped faces
-  double worst = std::numeric_limits<double>::infinity();   // smallest corner scaled Jacobian
-  double worst_at_centre = std::numeric_limits<double>::infinity();  // ... of the corners at `centre`
-  double worst_elsewhere = std::numeric_limits<double>::infinity();  // ... of the others
-  double angle_energy = 0;                                  // Σ (corner angle − 90°)², radians²
+  int defects = 0;  // inverted corners + flipped faces
+  // Smallest corner scaled Jacobian of the corners at shape_of()'s `centre`, and of the others.
+  double worst_at_centre = std::numeric_limits<double>::infinity();
+  double worst_elsewhere = std::numeric_limits<double>::infinity();
+  double angle_energy = 0;  // Σ (corner angle − 90°)², radians²
   int corners = 0;
+  double worst() const { return std::min(worst_at_centre, worst_elsewhere); }  // of all corners
 };
 
 // A quad mesh lying on a triangle surface, its vertices movable on it.
@@ -95,48 +96,6 @@ class QuadsOnSurface {
           if (!incident_[v].empty()) normal_[v] = projector_.normal_at(projector_.closest_point(position(v)));
         },
         kQueryChunk);
-    // Level by level, blocks of about kBlockVertices of the vertices no
-    // earlier level took, grown breadth first along their edges from the
-    // lowest one not in a block yet; a level takes the vertices whose quads
-    // have no such vertex in another block. The last level takes the rest,
-    // as one block.
-    level_.assign(nv, 0);
-    block_.assign(nv, 0);
-    std::vector<char> open(nv, 1);
-    std::vector<int> grown(nv, -1), queue;
-    for (int level = 0, left = nv; left > 0; ++level) {
-      if (level == kLevels - 1) {
-        for (int v = 0; v < nv; ++v)
-          if (open[v]) level_[v] = level, block_[v] = 0;
-        blocks_.push_back(1);
-        break;
-      }
-      int blocks = 0;
-      for (int seed = 0; seed < nv; ++seed) {
-        if (!open[seed] || grown[seed] >= 0) continue;
-        queue.assign(1, seed);
-        grown[seed] = blocks;
-        for (std::size_t i = 0; i < queue.size() && queue.size() < kBlockVertices; ++i)
-          for (int w : neighbours_[queue[i]])
-            if (open[w] && grown[w] < 0 && queue.size() < kBlockVertices) {
-              grown[w] = blocks;
-              queue.push_back(w);
-            }
-        ++blocks;
-      }
-      std::vector<int> taken;
-      for (int v = 0; v < nv; ++v) {
-        if (!open[v]) continue;
-        bool inner = true;
-        for (int f : incident_[v])
-          for (int w : quads.faces[f]) inner = inner && (!open[w] || grown[w] == grown[v]);
-        if (inner) taken.push_back(v);
-      }
-      for (int v : taken) open[v] = 0, level_[v] = level, block_[v] = grown[v];
-      for (int v = 0; v < nv; ++v) grown[v] = -1;
-      left -= static_cast<int>(taken.size());
-      blocks_.push_back(blocks);
-    }
   }
 
   // visit(v) for every v of `active`, level by level, the blocks of a level
@@ -146,6 +105,7 @@ class QuadsOnSurface {
   // count. Returns what each visit returned, in the order of `active`.
   template <class Visit>
   auto visit_independently(const std::vector<int>& active, const Visit& visit) {
+    if (blocks_.empty()) build_blocks();  // only fitting and fairing need them
     std::vector<decltype(visit(0))> outcomes(active.size());
     std::vector<std::vector<std::vector<std::size_t>>> members(blocks_.size());
     for (std::size_t level = 0; level < blocks_.size(); ++level) members[level].resize(blocks_[level]);
@@ -394,7 +354,6 @@ class QuadsOnSurface {
         const double lengths = e1.norm() * e2.norm();
         const double jacobian = lengths > 0 ? cross.dot(normal_[face[k]]) / lengths : 0.0;
         s.defects += jacobian <= 0;
-        s.worst = std::min(s.worst, jacobian);
         double& worst_here = face[k] == centre ? s.worst_at_centre : s.worst_elsewhere;
         worst_here = std::min(worst_here, jacobian);
         const double deviation = std::atan2(cross.norm(), e1.dot(e2)) - kRightAngle;
@@ -407,6 +366,53 @@ class QuadsOnSurface {
   }
 
  private:
+  // The levels and blocks of visit_independently().
+  void build_blocks() {
+    const int nv = vertices();
+    // Level by level, blocks of about kBlockVertices of the vertices no
+    // earlier level took, grown breadth first along their edges from the
+    // lowest one not in a block yet; a level takes the vertices whose quads
+    // have no such vertex in another block. The last level takes the rest,
+    // as one block.
+    level_.assign(nv, 0);
+    block_.assign(nv, 0);
+    std::vector<char> open(nv, 1);
+    std::vector<int> grown(nv, -1), queue;
+    for (int level = 0, left = nv; left > 0; ++level) {
+      if (level == kLevels - 1) {
+        for (int v = 0; v < nv; ++v)
+          if (open[v]) level_[v] = level, block_[v] = 0;
+        blocks_.push_back(1);
+        break;
+      }
+      int blocks = 0;
+      for (int seed = 0; seed < nv; ++seed) {
+        if (!open[seed] || grown[seed] >= 0) continue;
+        queue.assign(1, seed);
+        grown[seed] = blocks;
+        for (std::size_t i = 0; i < queue.size() && queue.size() < kBlockVertices; ++i)
+          for (int w : neighbours_[queue[i]])
+            if (open[w] && grown[w] < 0 && queue.size() < kBlockVertices) {
+              grown[w] = blocks;
+              queue.push_back(w);
+            }
+        ++blocks;
+      }
+      std::vector<int> taken;
+      for (int v = 0; v < nv; ++v) {
+        if (!open[v]) continue;
+        bool inner = true;
+        for (int f : incident_[v])
+          for (int w : quads_.faces[f]) inner = inner && (!open[w] || grown[w] == grown[v]);
+        if (inner) taken.push_back(v);
+      }
+      for (int v : taken) open[v] = 0, level_[v] = level, block_[v] = grown[v];
+      for (int v = 0; v < nv; ++v) grown[v] = -1;
+      left -= static_cast<int>(taken.size());
+      blocks_.push_back(blocks);
+    }
+  }
+
   double distance_to_surface(const Eigen::Vector3d& p) const { return (projector_.closest_point(p).point - p).norm(); }
   // The largest distance from the surface of quad f's edge midpoints and of
   // the midpoints and centroids of the triangles ssq-quality cuts it into.
@@ -495,7 +501,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         const LocalShape after = on.shape_of(on.incident(v));
         const bool acceptable = after.defects < before.defects ||
                                 (after.defects == before.defects &&
-                                 after.worst >= std::min(before.worst, kAcceptableJacobian));
+                                 after.worst() >= std::min(before.worst(), kAcceptableJacobian));
         // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
         if (acceptable && (!found || after.defects < best.defects)) {
           best = after;
@@ -529,9 +535,8 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     return vertices;
   };
-  // Moves v as fitting does; whether it moved.
-  double centre_limit = kFittingJacobian;
-  auto fit = [&](int v) -> char {
+  // Moves v as fitting does, its own corners down to centre_limit; whether it moved.
+  auto fit = [&](int v, double centre_limit) -> char {
     if (on.neighbours(v).empty()) return false;
     const auto [target, distance] = on.farthest_point(v);
     if (distance <= kStrayFraction * on.mean_edge(v)) return false;
@@ -545,8 +550,8 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
       on.move(v, p, fraction * (target - p));
       const LocalShape after = on.shape_of(on.incident(v), true, v);
       if (after.defects > before.defects ||
-          after.worst_elsewhere < std::min(before.worst, kFittingJacobian) ||
-          after.worst_at_centre < std::min(before.worst, centre_limit)) continue;
+          after.worst_elsewhere < std::min(before.worst(), kFittingJacobian) ||
+          after.worst_at_centre < std::min(before.worst(), centre_limit)) continue;
       QuadsOnSurface::Closeness close = on.closeness(v);
       if (close.largest() < best) {
         best = close.largest();
@@ -563,12 +568,12 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
   std::vector<int> all_faces(quads.faces.size());
   std::iota(all_faces.begin(), all_faces.end(), 0);
   // The first sweep of a pass visits every stray quad; later ones only those around a moved vertex.
-  for (double limit : {kFittingJacobian, kTipJacobian}) {
-    centre_limit = limit;
+  for (double centre_limit : {kFittingJacobian, kTipJacobian}) {
     std::vector<int> active = stray_vertices(all_faces);
     for (int sweep = 0; sweep < sweeps && !active.empty(); ++sweep) {
       ++result.sweeps;
-      const std::vector<char> moved = on.visit_independently(active, fit);
+      const std::vector<char> moved =
+          on.visit_independently(active, [&](int v) { return fit(v, centre_limit); });
       std::vector<int> touched;
       for (std::size_t i = 0; i < active.size(); ++i)
         if (moved[i]) {
@@ -614,7 +619,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
     for (const Eigen::Vector3d& move : moves) {
       on.move(v, p, move);
       const LocalShape after = on.shape_of(on.incident(v), false);
-      if (after.defects <= corners_before.defects && after.worst >= std::min(before.worst, kAcceptableJacobian) &&
+      if (after.defects <= corners_before.defects && after.worst() >= std::min(before.worst(), kAcceptableJacobian) &&
           after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
         improving.emplace_back(after.angle_energy, move);
     }

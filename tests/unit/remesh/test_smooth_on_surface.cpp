@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "quality/quad_fixtures.h"
 #include "ssq/mesh/generate.h"
@@ -98,6 +99,27 @@ quality::QualityReport measure_valid(const mesh::TriMesh& surface, const mesh::P
   return report;
 }
 
+// `sphere` (centred at the origin) with a narrow Gaussian bump at each unit
+// direction of `tops`: radius 1 + height · Σ exp(−|p − top|² / spread).
+mesh::TriMesh with_bumps(const mesh::TriMesh& sphere, const std::vector<Eigen::Vector3d>& tops, double height,
+                         double spread) {
+  mesh::Vertices bumped = sphere.V();
+  for (int i = 0; i < bumped.rows(); ++i) {
+    const Eigen::Vector3d p = bumped.row(i).transpose();
+    double lift = 1;
+    for (const Eigen::Vector3d& top : tops) lift += height * std::exp(-(p - top).squaredNorm() / spread);
+    bumped.row(i) = (p * lift).transpose();
+  }
+  return mesh::TriMesh(bumped, sphere.F());
+}
+
+// Every vertex of `quads` moved to its closest point on `surface`.
+void lay_on(const mesh::TriMesh& surface, mesh::PolygonSoup& quads) {
+  const quality::SurfaceProjector projector(surface);
+  for (int v = 0; v < quads.V.rows(); ++v)
+    quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
+}
+
 }  // namespace
 
 TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the quads off the surface", "[remesh]") {
@@ -185,15 +207,8 @@ TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads v
   mesh::PolygonSoup quads = test::quad_cube(8, 1.0);
   const Eigen::Vector3d top = (Eigen::Vector3d(quads.V.row(quads.faces[27][0])) * 0.8 +
                                Eigen::Vector3d(quads.V.row(quads.faces[27][2])) * 0.2).normalized();
-  mesh::Vertices bumped = round.V();
-  for (int i = 0; i < bumped.rows(); ++i) {
-    const Eigen::Vector3d p = bumped.row(i).transpose();
-    bumped.row(i) = (p * (1 + 0.15 * std::exp(-(p - top).squaredNorm() / 0.004))).transpose();
-  }
-  const mesh::TriMesh surface(bumped, round.F());
-  const quality::SurfaceProjector projector(surface);
-  for (int v = 0; v < quads.V.rows(); ++v)
-    quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
+  const mesh::TriMesh surface = with_bumps(round, {top}, 0.15, 0.004);
+  lay_on(surface, quads);
   const auto faces = quads.faces;
   const quality::QualityReport before = measure_valid(surface, quads);
   mesh::PolygonSoup in_parallel = quads;
@@ -228,15 +243,8 @@ TEST_CASE("fitting pulls a vertex onto the tip of a spike narrower than a quad",
   mesh::PolygonSoup quads = test::quad_cube(8, 1.0);
   const Eigen::Vector3d top = (Eigen::Vector3d(quads.V.row(quads.faces[27][0])) * 0.85 +
                                Eigen::Vector3d(quads.V.row(quads.faces[27][2])) * 0.15).normalized();
-  mesh::Vertices spiked = round.V();
-  for (int i = 0; i < spiked.rows(); ++i) {
-    const Eigen::Vector3d p = spiked.row(i).transpose();
-    spiked.row(i) = (p * (1 + 0.6 * std::exp(-(p - top).squaredNorm() / 0.0005))).transpose();
-  }
-  const mesh::TriMesh surface(spiked, round.F());
-  const quality::SurfaceProjector projector(surface);
-  for (int v = 0; v < quads.V.rows(); ++v)
-    quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
+  const mesh::TriMesh surface = with_bumps(round, {top}, 0.6, 0.0005);
+  lay_on(surface, quads);
   const quality::QualityReport before = measure_valid(surface, quads);
 
   const remesh::FittingResult result = remesh::fit_to_surface(surface, quads, 10);
@@ -252,20 +260,12 @@ TEST_CASE("fitting and fairing move a large grid the same way on any thread coun
   // parallel sweeps) over a sphere with a narrow bump under every face of
   // the cube, so that fitting moves vertices in many blocks too.
   const mesh::TriMesh round = mesh::make_icosphere(5);
-  mesh::Vertices bumped = round.V();
-  const Eigen::Vector3d tops[] = {{1, 0.1, 0.05}, {-1, 0.05, 0.1}, {0.1, 1, 0.05},
-                                  {0.05, -1, 0.1}, {0.1, 0.05, 1}, {0.05, 0.1, -1}};
-  for (int i = 0; i < bumped.rows(); ++i) {
-    const Eigen::Vector3d p = bumped.row(i).transpose();
-    double lift = 1;
-    for (const Eigen::Vector3d& top : tops) lift += 0.1 * std::exp(-(p - top.normalized()).squaredNorm() / 0.001);
-    bumped.row(i) = (p * lift).transpose();
-  }
-  const mesh::TriMesh surface(bumped, round.F());
-  const quality::SurfaceProjector projector(surface);
+  std::vector<Eigen::Vector3d> tops = {{1, 0.1, 0.05}, {-1, 0.05, 0.1}, {0.1, 1, 0.05},
+                                       {0.05, -1, 0.1}, {0.1, 0.05, 1}, {0.05, 0.1, -1}};
+  for (Eigen::Vector3d& top : tops) top.normalize();
+  const mesh::TriMesh surface = with_bumps(round, tops, 0.1, 0.001);
   mesh::PolygonSoup serial = jittered_cube_sphere(round, 16);
-  for (int v = 0; v < serial.V.rows(); ++v)
-    serial.V.row(v) = projector.closest_point(Eigen::Vector3d(serial.V.row(v).transpose())).point.transpose();
+  lay_on(surface, serial);
   mesh::PolygonSoup parallel = serial;
 
   const remesh::FittingResult fit_serial = remesh::fit_to_surface(surface, serial, 10, 1);
