@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <mutex>
 #include <string>
 
@@ -22,16 +23,10 @@ double cot_at(const TriMesh& mesh, int h) {  // cotangent of the angle opposite 
   return s > 1e-300 ? a.dot(b) / s : 0.0;
 }
 
-// 2×2 rotation block R^k.
-Eigen::Matrix2d rotation_block(int k) {
-  Eigen::Matrix2d R;
-  switch (k % 4) {
-    case 1: R << 0, -1, 1, 0; break;
-    case 2: R << -1, 0, 0, -1; break;
-    case 3: R << 0, 1, -1, 0; break;
-    default: R << 1, 0, 0, 1;
-  }
-  return R;
+// A rotation by kπ/2 of (s, t) is the product of s + it by i^k.
+std::complex<double> rotation_factor(int k) {
+  static const std::complex<double> powers[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  return powers[((k % 4) + 4) % 4];
 }
 
 }  // namespace
@@ -69,7 +64,7 @@ struct ParamSolver::State {
   std::vector<SuiteSparse_long> Ap, Ai;
   void* symbolic = nullptr;
   ~State() {
-    if (symbolic) umfpack_dl_free_symbolic(&symbolic);
+    if (symbolic) umfpack_zl_free_symbolic(&symbolic);
   }
 };
 
@@ -100,68 +95,73 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   int regular = 0;
   for (int v = 0; v < nv; ++v) regular += !atlas.is_node_vertex(v);
   if (regular == 0) return;
-  // Rows and columns 2v, 2v+1 for every vertex. A node's coordinates are known
-  // (its corners) and go to the right-hand side; its own rows are the identity
-  // and its columns hold explicit zeros, so that the pattern is the mesh's
-  // whatever the node positions: node moves keep the symbolic analysis.
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(nv) * 30);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * nv);
+  // The transitions are rotations by kπ/2 and translations, so with z = s + it
+  // Eq. 7 is an n×n complex system on the mesh's pattern instead of a 2n×2n
+  // real one with 2×2 blocks: a quarter of the nonzeros and about half the
+  // factorization work. A node's coordinates are known (its corners) and go
+  // to the right-hand side; its own row is the identity and its columns hold
+  // explicit zeros, so that the pattern is the mesh's whatever the complex:
+  // node moves and swaps keep the symbolic analysis.
+  using Complex = std::complex<double>;
+  std::vector<Eigen::Triplet<Complex>> triplets;
+  triplets.reserve(static_cast<std::size_t>(nv) * 8);
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nv);
   for (int v = 0; v < nv; ++v) {
-    triplets.emplace_back(2 * v, 2 * v, 1.0);
-    triplets.emplace_back(2 * v + 1, 2 * v + 1, 1.0);
+    triplets.emplace_back(v, v, 1.0);
     const bool node = atlas.is_node_vertex(v);
     for (int h : mesh.outgoing_halfedges(v)) {
       const int j = mesh.head(h);
-      Eigen::Matrix2d block = Eigen::Matrix2d::Zero();
+      Complex entry = 0;
       if (!node) {
         const double w = weights.weight[h];
         if (atlas.is_node_vertex(j)) {
-          rhs.segment<2>(2 * v) += w * atlas.node_point(h);
+          const Eigen::Vector2d corner = atlas.node_point(h);
+          rhs[v] += w * Complex(corner.x(), corner.y());
         } else {
           const Transition T = atlas.transition(h);
-          block = -w * rotation_block(T.rotation);
-          rhs.segment<2>(2 * v) += w * T.translation;
+          entry = -w * rotation_factor(T.rotation);
+          rhs[v] += w * Complex(T.translation.x(), T.translation.y());
         }
       }
-      // All four entries, zeros included, so that the pattern does not depend on the rotations either.
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b) triplets.emplace_back(2 * v + a, 2 * j + b, block(a, b));
+      triplets.emplace_back(v, j, entry);
     }
   }
-  Eigen::SparseMatrix<double> A(2 * nv, 2 * nv);
+  Eigen::SparseMatrix<Complex> A(nv, nv);
   A.setFromTriplets(triplets.begin(), triplets.end());
   A.makeCompressed();
-  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + 2 * nv + 1);
+  std::vector<SuiteSparse_long> Ap(A.outerIndexPtr(), A.outerIndexPtr() + nv + 1);
   std::vector<SuiteSparse_long> Ai(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  // Packed complex arrays (real and imaginary parts interleaved), as std::complex lays them out.
+  double* Ax = reinterpret_cast<double*>(A.valuePtr());
   State& s = *state_;
   const std::lock_guard<std::mutex> lock(g_umfpack);
   reused_ = s.symbolic && s.Ap == Ap && s.Ai == Ai;
   double info[UMFPACK_INFO], control[UMFPACK_CONTROL];
-  umfpack_dl_defaults(control);
+  umfpack_zl_defaults(control);
   if (!reused_) {
-    if (s.symbolic) umfpack_dl_free_symbolic(&s.symbolic);
+    if (s.symbolic) umfpack_zl_free_symbolic(&s.symbolic);
     s.symbolic = nullptr;
     const SuiteSparse_long status =
-        umfpack_dl_symbolic(2 * nv, 2 * nv, Ap.data(), Ai.data(), A.valuePtr(), &s.symbolic, control, info);
+        umfpack_zl_symbolic(nv, nv, Ap.data(), Ai.data(), Ax, nullptr, &s.symbolic, control, info);
     if (status != UMFPACK_OK) throw NumericalError(umfpack_failure("symbolic analysis", status, 2 * regular));
     s.Ap.swap(Ap);
     s.Ai.swap(Ai);
   }
   void* numeric = nullptr;
   const SuiteSparse_long status =
-      umfpack_dl_numeric(s.Ap.data(), s.Ai.data(), A.valuePtr(), s.symbolic, &numeric, control, info);
+      umfpack_zl_numeric(s.Ap.data(), s.Ai.data(), Ax, nullptr, s.symbolic, &numeric, control, info);
   if (status != UMFPACK_OK) {
-    if (numeric) umfpack_dl_free_numeric(&numeric);
+    if (numeric) umfpack_zl_free_numeric(&numeric);
     throw NumericalError(umfpack_failure("factorization", status, 2 * regular));
   }
-  Eigen::VectorXd x(2 * nv);
-  const SuiteSparse_long solved = umfpack_dl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), A.valuePtr(), x.data(), rhs.data(),
-                                                   numeric, control, info);
-  umfpack_dl_free_numeric(&numeric);
+  Eigen::VectorXcd x(nv);
+  const SuiteSparse_long solved =
+      umfpack_zl_solve(UMFPACK_A, s.Ap.data(), s.Ai.data(), Ax, nullptr, reinterpret_cast<double*>(x.data()), nullptr,
+                       reinterpret_cast<const double*>(rhs.data()), nullptr, numeric, control, info);
+  umfpack_zl_free_numeric(&numeric);
   if (solved != UMFPACK_OK || !x.allFinite()) throw NumericalError(umfpack_failure("solve", solved, 2 * regular));
   for (int v = 0; v < nv; ++v)
-    if (!atlas.is_node_vertex(v)) atlas.set_uv(v, x.segment<2>(2 * v));
+    if (!atlas.is_node_vertex(v)) atlas.set_uv(v, Eigen::Vector2d(x[v].real(), x[v].imag()));
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

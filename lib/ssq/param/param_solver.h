@@ -21,7 +21,8 @@ struct EdgeWeights {
 EdgeWeights harmonic_weights(const mesh::TriMesh& mesh);
 
 // Solves Eq. 7 for the coordinates of every regular vertex in its own chart
-// with UMFPACK (the system is not symmetric). Node vertices keep decoupled
+// with UMFPACK (the system is not symmetric), as an n×n complex system in
+// z = s + it (the transitions' rotations are powers of i). Node vertices keep decoupled
 // identity rows, so the sparsity pattern is the mesh's for every complex on
 // it: the symbolic analysis is done once and reused by every later solve.
 class ParamSolver {

@@ -7,6 +7,8 @@
 #include "ssq/complex/quasi_dual.h"
 #include "ssq/morse/morse_smale.h"
 #include "ssq/mesh/generate.h"
+#include "ssq/param/atlas.h"
+#include "ssq/param/param_solver.h"
 #include "ssq/param/relax.h"
 #include "ssq/param/transition.h"
 
@@ -27,6 +29,43 @@ TEST_CASE("transitions compose, invert and glue squares as in Eq. 5", "[param]")
       CHECK_FALSE(param::in_unit_square(S.apply({0.5, 0.5})));
       CHECK((S * S.inverse()).is_identity());
     }
+}
+
+TEST_CASE("the solve satisfies Eq. 7 in every chart, across rotated transitions too", "[param]") {
+  // Solved as complex numbers z = s + it; checked here in the real 2×2 form
+  // of Eq. 7: each regular vertex is the weighted mean of its neighbours,
+  // each brought into its chart by the transition (or, for a node, its corner).
+  const auto mesh = mesh::make_icosphere(3);
+  const auto vectors = test::low_eigenvectors(mesh, 12);
+  const auto primal = morse::morse_smale_complex(mesh, test::column(vectors, 9));
+  for (const auto& c : {primal, complex::quasi_dual_complex(mesh, primal)}) {
+    param::Atlas atlas(mesh, c, "test", false);
+    const param::EdgeWeights weights = param::harmonic_weights(mesh);
+    param::ParamSolver solver;
+    solver.solve(atlas, weights);
+    int rotated = 0;
+    double worst = 0;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (atlas.is_node_vertex(v)) continue;
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (int h : mesh.outgoing_halfedges(v)) {
+        const int j = mesh.head(h);
+        if (atlas.is_node_vertex(j)) {
+          mean += weights.weight[h] * atlas.node_point(h);
+        } else {
+          const param::Transition T = atlas.transition(h);
+          rotated += T.rotation % 4 != 0;
+          mean += weights.weight[h] * T.apply(atlas.uv(j));
+        }
+      }
+      worst = std::max(worst, (atlas.uv(v) - mean).norm());
+    }
+    CHECK(rotated > 0);  // the real and complex forms differ only where charts turn
+    CHECK(worst < 1e-9);
+    // The pattern is the mesh's whatever the complex: the second solve reuses the analysis.
+    solver.solve(atlas, weights);
+    CHECK(solver.last_reused_pattern());
+  }
 }
 
 TEST_CASE("a regular torus complex parameterizes without distortion of orientation", "[param]") {
