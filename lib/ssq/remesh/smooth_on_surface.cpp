@@ -21,6 +21,11 @@ namespace {
 constexpr double kAcceptableJacobian = 0.5;
 // Vertices this many edges from a defective quad are moved by the repair.
 constexpr int kRadius = 2;
+// Where that leaves defects: radii of the regions moved together around
+// them, the smoothing steps they take, and how often it is tried.
+constexpr int kRegionRadii[] = {2, 4, 8};
+constexpr int kRegionIterations = 10;
+constexpr int kRegionRounds = 3;
 constexpr double kRightAngle = 1.5707963267948966;
 constexpr double kDegrees = 57.29577951308232;
 // Fairing may bring a quad or an input point this far from the other surface,
@@ -485,38 +490,112 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     return frontier;
   };
 
-  result.defects_before = total_defects();
-  for (int sweep = 0; sweep < sweeps; ++sweep) {
-    const std::vector<int> region = near_defects();
-    if (region.empty()) break;
-    for (int v : region) {
-      if (on.neighbours(v).empty()) continue;
-      const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
-      const LocalShape before = on.shape_of(on.incident(v));
-      LocalShape best = before;
-      Eigen::Vector3d best_point = p, best_normal = old_normal;
-      bool found = false;
-      for (const Eigen::Vector3d& move : on.candidate_moves(v, step, false)) {
-        on.move(v, p, move);
-        const LocalShape after = on.shape_of(on.incident(v));
-        const bool acceptable = after.defects < before.defects ||
-                                (after.defects == before.defects &&
-                                 after.worst() >= std::min(before.worst(), kAcceptableJacobian));
-        // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
-        if (acceptable && (!found || after.defects < best.defects)) {
-          best = after;
-          best_point = on.position(v);
-          best_normal = on.normal(v);
-          found = true;
+  // One vertex at a time, near every defect, until none is left or no sweep helps.
+  auto vertex_sweeps = [&] {
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
+      const std::vector<int> region = near_defects();
+      if (region.empty()) break;
+      long kept = 0;
+      for (int v : region) {
+        if (on.neighbours(v).empty()) continue;
+        const Eigen::Vector3d p = on.position(v), old_normal = on.normal(v);
+        const LocalShape before = on.shape_of(on.incident(v));
+        LocalShape best = before;
+        Eigen::Vector3d best_point = p, best_normal = old_normal;
+        bool found = false;
+        for (const Eigen::Vector3d& move : on.candidate_moves(v, step, false)) {
+          on.move(v, p, move);
+          const LocalShape after = on.shape_of(on.incident(v));
+          const bool acceptable = after.defects < before.defects ||
+                                  (after.defects == before.defects &&
+                                   after.worst() >= std::min(before.worst(), kAcceptableJacobian));
+          // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
+          if (acceptable && (!found || after.defects < best.defects)) {
+            best = after;
+            best_point = on.position(v);
+            best_normal = on.normal(v);
+            found = true;
+          }
+          if (found && best.defects == 0) break;
         }
-        if (found && best.defects == 0) break;
+        on.place(v, best_point, best_normal);
+        kept += found;
+        if (found)
+          for (int f : on.incident(v)) face_defects[f] = on.shape_of({f}).defects;
       }
-      on.place(v, best_point, best_normal);
-      result.moves += found;
-      if (found)
-        for (int f : on.incident(v)) face_defects[f] = on.shape_of({f}).defects;
+      result.moves += kept;
     }
-  }
+  };
+
+  // Where single moves are stuck (each would make a defect worse before the
+  // next could mend it: a quad stretched over a tip, a collapsed edge), the
+  // vertices within r edges of a cluster of defects move together, by
+  // kRegionIterations Gauss–Seidel steps to their neighbours' mean on the
+  // surface, the rest fixed; kept when the quads around them have fewer
+  // defects, for the smallest r of kRegionRadii that does it.
+  auto region_moves = [&] {
+    long mended = 0;
+    std::vector<char> done(face_defects.size(), 0);
+    for (std::size_t seed = 0; seed < face_defects.size(); ++seed) {
+      if (face_defects[seed] == 0 || done[seed]) continue;
+      // The cluster: defective quads reached from `seed` through shared vertices.
+      std::vector<int> cluster = {static_cast<int>(seed)};
+      done[seed] = 1;
+      for (std::size_t i = 0; i < cluster.size(); ++i)
+        for (int v : quads.faces[cluster[i]])
+          for (int f : on.incident(v))
+            if (face_defects[f] > 0 && !done[f]) {
+              done[f] = 1;
+              cluster.push_back(f);
+            }
+      for (int radius : kRegionRadii) {
+        std::vector<int> distance(nv, -1), region;
+        for (int f : cluster)
+          for (int v : quads.faces[f])
+            if (distance[v] < 0) {
+              distance[v] = 0;
+              region.push_back(v);
+            }
+        for (std::size_t i = 0; i < region.size(); ++i)
+          if (distance[region[i]] < radius)
+            for (int w : on.neighbours(region[i]))
+              if (distance[w] < 0) {
+                distance[w] = distance[region[i]] + 1;
+                region.push_back(w);
+              }
+        std::sort(region.begin(), region.end());
+        std::vector<int> faces;
+        for (int v : region) faces.insert(faces.end(), on.incident(v).begin(), on.incident(v).end());
+        std::sort(faces.begin(), faces.end());
+        faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+        long before = 0;
+        for (int f : faces) before += face_defects[f];
+        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> saved;
+        for (int v : region) saved.emplace_back(on.position(v), on.normal(v));
+        for (int iteration = 0; iteration < kRegionIterations; ++iteration)
+          for (int v : region) {
+            if (on.neighbours(v).empty()) continue;
+            const Eigen::Vector3d p = on.position(v);
+            on.move(v, p, on.candidate_moves(v, 1.0, false)[0]);
+          }
+        std::vector<int> after_defects(faces.size());
+        long after = 0;
+        for (std::size_t i = 0; i < faces.size(); ++i) after += after_defects[i] = on.shape_of({faces[i]}).defects;
+        if (after < before) {
+          for (std::size_t i = 0; i < faces.size(); ++i) face_defects[faces[i]] = after_defects[i];
+          result.moves += static_cast<long>(region.size());
+          ++mended;
+          break;
+        }
+        for (std::size_t i = 0; i < region.size(); ++i) on.place(region[i], saved[i].first, saved[i].second);
+      }
+    }
+    return mended;
+  };
+
+  result.defects_before = total_defects();
+  vertex_sweeps();
+  for (int round = 0; round < kRegionRounds && total_defects() > 0 && region_moves() > 0; ++round) vertex_sweeps();
   result.defects_after = total_defects();
   return result;
 }

@@ -15,6 +15,11 @@
 // lowers the defects of the quads around the vertex, or keeps them and leaves
 // their worst scaled Jacobian at least 0.5 (or no worse than it was), unless
 // a later one lowers them further. Sweeps stop when no defect is left.
+// Where single moves are stuck (each would worsen a quad before the next
+// could mend it), each cluster of defective quads is smoothed as a whole:
+// the vertices within 2, 4 or 8 edges of it step to their neighbours' mean,
+// kept for the smallest region that leaves fewer defects; then the sweeps
+// run again (up to 3 times).
 // Connectivity is untouched: the mesh stays conforming, and extraordinary
 // vertices stay at the complex's nodes.
 #include "ssq/mesh/polygon_soup.h"

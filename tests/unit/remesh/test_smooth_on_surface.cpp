@@ -52,6 +52,43 @@ TEST_CASE("smoothing on the surface repairs inverted corners and keeps vertices 
   }
 }
 
+TEST_CASE("smoothing untangles a block of the grid turned half round, which single vertex moves leave tangled",
+          "[remesh]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  mesh::PolygonSoup quads = test::quad_cube(16, 1.0);
+  // The vertices within two quads of c, turned by 180° about c: inside, the
+  // quads keep their orientation, but each vertex of the block's rim is
+  // joined to the far side of the ring around it. Moving one vertex at a
+  // time leaves 21 inverted corners (measured): only the block moved as a
+  // whole comes undone.
+  const Eigen::Vector3d c = Eigen::Vector3d(1, 0.1, 0.05).normalized();
+  const Eigen::Vector3d u = Eigen::Vector3d::UnitY(), w = c.cross(u).normalized();
+  const double reach = 2.2 * (2.0 / 16);  // near a face centre a quad is about 2/16 wide
+  const quality::SurfaceProjector projector(sphere);
+  int turned = 0;
+  for (int v = 0; v < quads.V.rows(); ++v) {
+    const Eigen::Vector3d p = quads.V.row(v).transpose(), d = p - c;
+    if (std::abs(d.dot(u)) >= reach || std::abs(d.dot(w)) >= reach || d.dot(c) < -0.5) continue;
+    quads.V.row(v) = projector.closest_point(c - d).point.transpose();
+    ++turned;
+  }
+  REQUIRE(turned >= 16);
+  const int inverted = inverted_on_sphere(quads);
+  REQUIRE(inverted >= 20);
+  const auto faces = quads.faces;
+  mesh::PolygonSoup in_parallel = quads;
+  const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 30);
+  remesh::smooth_on_surface(sphere, in_parallel, 30, 3);
+  CHECK(in_parallel.V == quads.V);
+  CHECK(result.defects_before >= inverted);
+  CHECK(result.defects_after == 0);
+  CHECK(inverted_on_sphere(quads) == 0);
+  CHECK(quads.faces == faces);
+  const quality::QualityReport report = quality::measure_quality(sphere, quads);
+  CHECK(report.inverted_corners == 0);
+  CHECK(report.flipped_faces == 0);
+}
+
 TEST_CASE("smoothing leaves a quad mesh without inverted corners as it is", "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(4);
   mesh::PolygonSoup quads = test::quad_cube(6, 1.0);
