@@ -195,9 +195,10 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   // ---- corner angles and scaled Jacobians of the quads
   Moments angles, jacobians;
   r.angle_histogram.assign(kAngleBins, 0);
-  for (const auto& face : quad.faces) {
-    if (face.size() != 4) continue;
-    for (int k = 0; k < 4; ++k) {
+  for (std::size_t f = 0; f < quad.faces.size(); ++f) {
+    const auto& face = quad.faces[f];
+    bool defective = face_flipped[f];
+    for (int k = 0; k < 4 && face.size() == 4; ++k) {
       const Eigen::Vector3d p = row(Q, face[k]);
       const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
       const Eigen::Vector3d cross = e1.cross(e2);
@@ -207,8 +208,12 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
       const double lengths = e1.norm() * e2.norm();
       const double jacobian = lengths > 0 ? cross.dot(input_surface.normal_at(vertex_on_input[face[k]])) / lengths : 0.0;
       jacobians.add(jacobian);
-      if (jacobian <= 0) ++r.inverted_corners;
+      if (jacobian <= 0) {
+        ++r.inverted_corners;
+        defective = true;
+      }
     }
+    if (defective) r.defective_faces.push_back(static_cast<int>(f));
   }
   r.angle_corners = angles.count;
   r.angle_mean = angles.mean();

@@ -83,6 +83,9 @@ struct QualityReport {
   // dot product with the input's normal (as above) at the point nearest the
   // face's vertex centroid.
   long flipped_faces = 0;
+  // Faces that are flipped or have an inverted corner, ascending (0-based, in
+  // file order): where to look, in a viewer that selects faces by index.
+  std::vector<int> defective_faces;
 
   OneSidedDistance quad_to_input, input_to_quad;
   double hausdorff = 0;  // max of the two one-sided maxima

@@ -86,6 +86,7 @@ io::Json report_document(const QualityReport& r, const std::string& input_source
                      {"mean", has_corners ? io::Json(r.jacobian_mean) : io::Json(nullptr)},
                      {"inverted_corners", r.inverted_corners}};
   doc["flipped_faces"] = r.flipped_faces;
+  doc["defective_faces"] = r.defective_faces;
   doc["topology"] = {{"boundary_edges", t.boundary_edges},
                      {"boundary_loops", t.boundary_loops},
                      {"nonmanifold_edges", t.nonmanifold_edges},
@@ -154,6 +155,15 @@ std::string format_report_text(const QualityReport& r, const std::string& input_
                        t.euler_characteristic, r.input.euler_characteristic, t.components, r.input.components,
                        t.genus ? std::to_string(*t.genus).c_str() : "undefined", r.input.genus);
   out += printf_string("flips        %ld flipped faces, %ld inverted corners\n", r.flipped_faces, r.inverted_corners);
+  if (!r.defective_faces.empty()) {
+    // The first few; --json lists them all.
+    constexpr std::size_t kListed = 10;
+    std::string list;
+    for (std::size_t i = 0; i < std::min(kListed, r.defective_faces.size()); ++i)
+      list += (i ? " " : "") + std::to_string(r.defective_faces[i]);
+    if (r.defective_faces.size() > kListed) list += " ...";
+    out += printf_string("             in %zu faces (0-based): %s\n", r.defective_faces.size(), list.c_str());
+  }
   out += printf_string("distance     Hausdorff %.6g (%.6g of diagonal), RMS %.6g (%.6g of diagonal)\n", r.hausdorff,
                        relative(r.hausdorff, diagonal), r.rms, relative(r.rms, diagonal));
   out += printf_string("             quad->input max %.6g rms %.6g, input->quad max %.6g rms %.6g (%ld + %ld samples)\n",

@@ -113,12 +113,28 @@ TEST_CASE("one reversed quad is reported flipped and inverted", "[quality]") {
   const auto r = quality::measure_quality(input, quad, few_samples());
   CHECK(r.flipped_faces == 1);
   CHECK(r.inverted_corners == 4);
+  CHECK(r.defective_faces == std::vector<int>{17});
   CHECK(r.jacobian_min < 0);
   CHECK(r.quad.inconsistent_edges == 4);
   CHECK_FALSE(r.checks.flip_free);
   CHECK_FALSE(r.checks.oriented);
   CHECK(r.checks.watertight);
   CHECK_FALSE(r.valid());
+}
+
+TEST_CASE("a vertex folded over its neighbour: the defective faces are those around it", "[quality]") {
+  auto quad = test::quad_cube(8, 1.0);
+  const auto input = mesh::make_icosphere(4);
+  const int v = quad.faces[27][0], w = quad.faces[27][1];
+  const Eigen::Vector3d folded = Eigen::Vector3d(quad.V.row(w)) * 1.6 - Eigen::Vector3d(quad.V.row(v)) * 0.6;
+  quad.V.row(v) = folded.normalized().transpose();
+  const auto r = quality::measure_quality(input, quad, few_samples());
+  REQUIRE(r.inverted_corners > 0);
+  CHECK(r.flipped_faces < r.inverted_corners);  // corners invert before whole faces flip
+  CHECK(static_cast<long>(r.defective_faces.size()) * 4 >= r.inverted_corners);
+  CHECK(std::is_sorted(r.defective_faces.begin(), r.defective_faces.end()));
+  for (int f : r.defective_faces)
+    CHECK(std::find(quad.faces[f].begin(), quad.faces[f].end(), v) != quad.faces[f].end());
 }
 
 TEST_CASE("a quad mesh with a hole reports boundary edges and is not valid", "[quality]") {
