@@ -127,14 +127,19 @@ class QuadsOnSurface {
   const std::vector<int>& incident(int v) const { return incident_[v]; }
   Eigen::Vector3d position(int v) const { return quads_.V.row(v).transpose(); }
 
+  // \pre v has neighbours.
+  Eigen::Vector3d neighbour_mean(int v) const {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int w : neighbours_[v]) mean += position(w);
+    return mean / static_cast<double>(neighbours_[v].size());
+  }
+
   // Candidate moves of v within its tangent plane: the smoothing step towards
   // the mean of its neighbours, shorter and longer ones, and half way towards
   // each neighbour (which can untangle a fold or straighten a corner the mean cannot).
   std::vector<Eigen::Vector3d> candidate_moves(int v, double step, bool parallelogram) const {
     const Eigen::Vector3d p = position(v);
-    Eigen::Vector3d target = Eigen::Vector3d::Zero();
-    for (int w : neighbours_[v]) target += position(w);
-    target /= static_cast<double>(neighbours_[v].size());
+    const Eigen::Vector3d target = neighbour_mean(v);
     const Eigen::Vector3d n = normal_[v];
     auto tangential = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(d - d.dot(n) * n); };
     const Eigen::Vector3d d = tangential(target - p);
@@ -503,7 +508,9 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         LocalShape best = before;
         Eigen::Vector3d best_point = p, best_normal = old_normal;
         bool found = false;
-        for (const Eigen::Vector3d& move : on.candidate_moves(v, step, false)) {
+        std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, step, false);
+        moves.push_back(on.neighbour_mean(v) - p);  // off the tangent plane too (see below)
+        for (const Eigen::Vector3d& move : moves) {
           on.move(v, p, move);
           const LocalShape after = on.shape_of(on.incident(v));
           const bool acceptable = after.defects < before.defects ||
@@ -575,8 +582,10 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         for (int iteration = 0; iteration < kRegionIterations; ++iteration)
           for (int v : region) {
             if (on.neighbours(v).empty()) continue;
-            const Eigen::Vector3d p = on.position(v);
-            on.move(v, p, on.candidate_moves(v, 1.0, false)[0]);
+            // The mean itself, not its tangential part: on a spine narrower
+            // than a quad the tangent plane at the tip meets the surface only
+            // there, and vertices collapsed onto the tip would stay.
+            on.move(v, on.neighbour_mean(v), Eigen::Vector3d::Zero());
           }
         std::vector<int> after_defects(faces.size());
         long after = 0;

@@ -11,7 +11,8 @@
 // judged against the input's normal as ssq-quality judges them) in index
 // order and tries, within the tangent plane and projected back onto the input
 // surface: half, all and a quarter of the way to the mean of its edge
-// neighbours, and half way to each neighbour. It takes the first move that
+// neighbours, and half way to each neighbour (and the surface point nearest
+// the mean itself, for vertices collapsed onto a spine tip). It takes the first move that
 // lowers the defects of the quads around the vertex, or keeps them and leaves
 // their worst scaled Jacobian at least 0.5 (or no worse than it was), unless
 // a later one lowers them further. Sweeps stop when no defect is left.

@@ -292,6 +292,29 @@ TEST_CASE("fitting pulls a vertex onto the tip of a spike narrower than a quad",
   CHECK(after.flipped_faces == 0);
 }
 
+TEST_CASE("smoothing pulls vertices collapsed onto the tip of a spike back down its sides", "[remesh]") {
+  // Three vertices of a quad all on the tip of a spike narrower than a quad
+  // (as grid samples of a chart squeezed at a horn tip land): the quad is a
+  // segment and its neighbours are inverted.
+  const mesh::TriMesh round = mesh::make_icosphere(6);
+  mesh::PolygonSoup quads = test::quad_cube(8, 1.0);
+  const auto& face = quads.faces[27];
+  const Eigen::Vector3d top = Eigen::Vector3d(quads.V.row(face[1])).normalized();
+  const mesh::TriMesh surface = with_bumps(round, {top}, 0.6, 0.0005);
+  lay_on(surface, quads);
+  const quality::SurfaceProjector projector(surface);
+  const Eigen::Vector3d tip = projector.closest_point(1.6 * top).point;
+  for (int k : {0, 1, 2}) quads.V.row(face[k]) = tip.transpose();
+  const quality::QualityReport before = quality::measure_quality(surface, quads);
+  REQUIRE(before.inverted_corners > 0);
+
+  const remesh::SmoothingResult result = remesh::smooth_on_surface(surface, quads, 10);
+  const quality::QualityReport after = quality::measure_quality(surface, quads);
+  CHECK(result.defects_after == 0);
+  CHECK(after.inverted_corners == 0);
+  CHECK(after.flipped_faces == 0);
+}
+
 TEST_CASE("fitting and fairing move a large grid the same way on any thread count", "[remesh]") {
   // A jittered 16 × 16 × 6 cube sphere (1538 vertices: several blocks of the
   // parallel sweeps) over a sphere with a narrow bump under every face of
