@@ -531,6 +531,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
           for (int f : on.incident(v)) face_defects[f] = on.shape_of({f}).defects;
       }
       result.moves += kept;
+      if (kept == 0) break;  // the next sweep would see the same and do the same
     }
   };
 
