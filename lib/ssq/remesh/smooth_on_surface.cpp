@@ -509,7 +509,10 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         Eigen::Vector3d best_point = p, best_normal = old_normal;
         bool found = false;
         std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, step, false);
-        moves.push_back(on.neighbour_mean(v) - p);  // off the tangent plane too (see below)
+        // And to the mean itself: on a spine narrower than a quad the tangent
+        // plane at the tip meets the surface only near the tip, where
+        // tangential steps leave the vertices collapsed onto it.
+        moves.push_back(on.neighbour_mean(v) - p);
         for (const Eigen::Vector3d& move : moves) {
           on.move(v, p, move);
           const LocalShape after = on.shape_of(on.incident(v));
@@ -580,14 +583,11 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         for (int f : faces) before += face_defects[f];
         std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> saved;
         for (int v : region) saved.emplace_back(on.position(v), on.normal(v));
+        // Tangential steps: steps to the mean itself let a whole region slide
+        // off a horn and cut it off (spot, eigenfunction 32: Hausdorff 1.0 -> 7.3 %).
         for (int iteration = 0; iteration < kRegionIterations; ++iteration)
-          for (int v : region) {
-            if (on.neighbours(v).empty()) continue;
-            // The mean itself, not its tangential part: on a spine narrower
-            // than a quad the tangent plane at the tip meets the surface only
-            // there, and vertices collapsed onto the tip would stay.
-            on.move(v, on.neighbour_mean(v), Eigen::Vector3d::Zero());
-          }
+          for (int v : region)
+            if (!on.neighbours(v).empty()) on.move(v, on.position(v), on.candidate_moves(v, 1.0, false)[0]);
         std::vector<int> after_defects(faces.size());
         long after = 0;
         for (std::size_t i = 0; i < faces.size(); ++i) after += after_defects[i] = on.shape_of({faces[i]}).defects;
