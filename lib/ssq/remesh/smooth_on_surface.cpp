@@ -474,25 +474,31 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     return total;
   };
 
+  // The vertices within `radius` edges of the vertices of `faces`, ascending.
+  auto vertices_near = [&](const std::vector<int>& faces, int radius) {
+    std::vector<int> distance(nv, -1), found;
+    for (int f : faces)
+      for (int v : quads.faces[f])
+        if (distance[v] < 0) {
+          distance[v] = 0;
+          found.push_back(v);
+        }
+    for (std::size_t i = 0; i < found.size(); ++i)
+      if (distance[found[i]] < radius)
+        for (int w : on.neighbours(found[i]))
+          if (distance[w] < 0) {
+            distance[w] = distance[found[i]] + 1;
+            found.push_back(w);
+          }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
   // The vertices within kRadius edges of a flipped quad or one with an inverted corner.
   auto near_defects = [&] {
-    std::vector<int> distance(nv, -1), frontier;
+    std::vector<int> defective;
     for (std::size_t f = 0; f < face_defects.size(); ++f)
-      if (face_defects[f] > 0)
-        for (int v : quads.faces[f])
-          if (distance[v] < 0) {
-            distance[v] = 0;
-            frontier.push_back(v);
-          }
-    for (std::size_t i = 0; i < frontier.size(); ++i)
-      if (distance[frontier[i]] < kRadius)
-        for (int w : on.neighbours(frontier[i]))
-          if (distance[w] < 0) {
-            distance[w] = distance[frontier[i]] + 1;
-            frontier.push_back(w);
-          }
-    std::sort(frontier.begin(), frontier.end());
-    return frontier;
+      if (face_defects[f] > 0) defective.push_back(static_cast<int>(f));
+    return vertices_near(defective, kRadius);
   };
 
   // One vertex at a time, near every defect, until none is left or no sweep helps.
@@ -510,8 +516,8 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         bool found = false;
         std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, step, false);
         // And to the mean itself: on a spine narrower than a quad the tangent
-        // plane at the tip meets the surface only near the tip, where
-        // tangential steps leave the vertices collapsed onto it.
+        // plane at the tip meets the surface only near the tip, so tangential
+        // steps barely move vertices collapsed onto it.
         moves.push_back(on.neighbour_mean(v) - p);
         for (const Eigen::Vector3d& move : moves) {
           on.move(v, p, move);
@@ -541,8 +547,8 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
   // Where single moves are stuck (each would make a defect worse before the
   // next could mend it: a quad stretched over a tip, a collapsed edge), the
   // vertices within r edges of a cluster of defects move together, by
-  // kRegionIterations Gauss–Seidel steps to their neighbours' mean on the
-  // surface, the rest fixed; kept when the quads around them have fewer
+  // kRegionIterations Gauss–Seidel steps towards their neighbours' mean in
+  // the tangent plane, projected onto the surface, the rest fixed; kept when the quads around them have fewer
   // defects, for the smallest r of kRegionRadii that does it.
   auto region_moves = [&] {
     long mended = 0;
@@ -560,21 +566,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
               cluster.push_back(f);
             }
       for (int radius : kRegionRadii) {
-        std::vector<int> distance(nv, -1), region;
-        for (int f : cluster)
-          for (int v : quads.faces[f])
-            if (distance[v] < 0) {
-              distance[v] = 0;
-              region.push_back(v);
-            }
-        for (std::size_t i = 0; i < region.size(); ++i)
-          if (distance[region[i]] < radius)
-            for (int w : on.neighbours(region[i]))
-              if (distance[w] < 0) {
-                distance[w] = distance[region[i]] + 1;
-                region.push_back(w);
-              }
-        std::sort(region.begin(), region.end());
+        const std::vector<int> region = vertices_near(cluster, radius);
         std::vector<int> faces;
         for (int v : region) faces.insert(faces.end(), on.incident(v).begin(), on.incident(v).end());
         std::sort(faces.begin(), faces.end());
