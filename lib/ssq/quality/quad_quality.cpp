@@ -197,7 +197,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   r.angle_histogram.assign(kAngleBins, 0);
   for (std::size_t f = 0; f < quad.faces.size(); ++f) {
     const auto& face = quad.faces[f];
-    bool defective = face_flipped[f];
+    bool defective = face_flipped[f];  // any face may be flipped; only quads have corners measured
     for (int k = 0; k < 4 && face.size() == 4; ++k) {
       const Eigen::Vector3d p = row(Q, face[k]);
       const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;

@@ -134,15 +134,20 @@ class QuadsOnSurface {
     return mean / static_cast<double>(neighbours_[v].size());
   }
 
+  // The tangential part of the step from v to its neighbours' mean.
+  Eigen::Vector3d step_to_mean(int v) const {
+    const Eigen::Vector3d d = neighbour_mean(v) - position(v), n = normal_[v];
+    return d - d.dot(n) * n;
+  }
+
   // Candidate moves of v within its tangent plane: the smoothing step towards
   // the mean of its neighbours, shorter and longer ones, and half way towards
   // each neighbour (which can untangle a fold or straighten a corner the mean cannot).
   std::vector<Eigen::Vector3d> candidate_moves(int v, double step, bool parallelogram) const {
     const Eigen::Vector3d p = position(v);
-    const Eigen::Vector3d target = neighbour_mean(v);
     const Eigen::Vector3d n = normal_[v];
     auto tangential = [&](const Eigen::Vector3d& d) { return Eigen::Vector3d(d - d.dot(n) * n); };
-    const Eigen::Vector3d d = tangential(target - p);
+    const Eigen::Vector3d d = step_to_mean(v);
     std::vector<Eigen::Vector3d> moves = {step * d, d, 0.25 * d};
     for (int w : neighbours_[v]) moves.push_back(0.5 * tangential(position(w) - p));
     if (parallelogram) {
@@ -475,8 +480,11 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
   };
 
   // The vertices within `radius` edges of the vertices of `faces`, ascending.
+  // `distance` is all −1 between calls: the region step calls this per
+  // cluster of defects, and a fresh array per call would cost the whole mesh each time.
+  std::vector<int> distance(nv, -1);
   auto vertices_near = [&](const std::vector<int>& faces, int radius) {
-    std::vector<int> distance(nv, -1), found;
+    std::vector<int> found;
     for (int f : faces)
       for (int v : quads.faces[f])
         if (distance[v] < 0) {
@@ -490,6 +498,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
             distance[w] = distance[found[i]] + 1;
             found.push_back(w);
           }
+    for (int v : found) distance[v] = -1;
     std::sort(found.begin(), found.end());
     return found;
   };
@@ -579,7 +588,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         // off a horn and cut it off (spot, eigenfunction 32: Hausdorff 1.0 -> 7.3 %).
         for (int iteration = 0; iteration < kRegionIterations; ++iteration)
           for (int v : region)
-            if (!on.neighbours(v).empty()) on.move(v, on.position(v), on.candidate_moves(v, 1.0, false)[0]);
+            if (!on.neighbours(v).empty()) on.move(v, on.position(v), on.step_to_mean(v));
         std::vector<int> after_defects(faces.size());
         long after = 0;
         for (std::size_t i = 0; i < faces.size(); ++i) after += after_defects[i] = on.shape_of({faces[i]}).defects;
