@@ -40,8 +40,11 @@ expect_killed "$pid" "$WORK/killed" big.quads.obj
 make_ellipsoid e4.obj
 ssq-quadrangulate e4.obj -o e4.quads.obj --keep "$WORK/killed2" --threads 2 -q 2>/dev/null &
 pid=$!
-for _ in $(seq 1200); do pgrep -f "$WORK/killed2/param\." >/dev/null && break; sleep 0.05; done
-pgrep -f "$WORK/killed2/param\." >/dev/null || fail "the driver on e4.obj never reached the relaxation"
+# Killed as soon as a stage on a candidate's parameterization is seen (asking
+# again could miss it: the ellipsoid's relaxations take a fraction of a second).
+reached=no
+for _ in $(seq 1200); do pgrep -f "$WORK/killed2/param\." >/dev/null && reached=yes && break; sleep 0.05; done
+[ "$reached" = yes ] || fail "the driver on e4.obj never reached the relaxation"
 expect_killed "$pid" "$WORK/killed2" e4.quads.obj
 
 # Determinism: byte-identical outputs run after run (same file names, since
