@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app->add_option("--persistence", persistence,
                   "Fixed noise threshold as a fraction of the range (0.002 = 0.2%) instead of the automatic choice")
       ->check(CLI::NonNegativeNumber);
-  app->add_flag("--keep-low-valence", keep_low_valence, "Do not anti-cancel around extrema of valence <= 2");
+  app->add_flag("--keep-low-valence", keep_low_valence, "Leave extrema of valence <= 2 as they are (no cancellation or anti-cancellation)");
   app->add_flag("--stats", stats, "Print counts, valence histogram and threshold on stderr");
   app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)");
 

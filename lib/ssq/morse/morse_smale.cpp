@@ -166,6 +166,33 @@ class Simplifier {
     return steps;
   }
 
+  // Extrema of valence 2 that anti-cancellation could not raise: two patches
+  // sharing two sides, which no grid can sample without a straight or
+  // inverted corner at the node. Each is cancelled with one of its saddles,
+  // whatever the persistence (its two patches become one): the saddle that
+  // leaves fewest other extrema below valence 3, then of lower persistence.
+  // One left at 2 is for the next round to raise or cancel; one left at 1
+  // (a valence-2 pair facing across both saddles: a small bump) is for
+  // cancel_valence_one.
+  std::vector<Cancellation> cancel_valence_two(const std::vector<int>& targets) {
+    std::vector<Cancellation> steps;
+    for (int x : targets) {
+      if (alive_saddles_ <= 1 || !extremum_alive_[x] || valence_[x] != 2) continue;
+      int best = -1;
+      std::pair<int, double> best_key{3, 0};  // (extrema left below valence 3, persistence)
+      for (int s : incident_[x]) {
+        if (!cancellable(s, x)) continue;
+        const auto& other = c_.extremum_is_max[x] ? c_.down[s] : c_.up[s];
+        const int r0 = find_root(parent_, other[0]), r1 = find_root(parent_, other[1]);
+        const int left_low = r0 == r1 ? valence_[r0] - 2 < 3 : (valence_[r0] - 1 < 3) + (valence_[r1] - 1 < 3);
+        const std::pair<int, double> key{left_low, std::abs(c_.saddle_value[s] - c_.extremum_value[x])};
+        if (key < best_key) best = s, best_key = key;
+      }
+      if (best >= 0) steps.push_back(cancel(best, x, best_key.second));
+    }
+    return steps;
+  }
+
  private:
   void push(int s, int x) { queue_.push({std::abs(c_.saddle_value[s] - c_.extremum_value[x]), s, x}); }
 
@@ -761,6 +788,69 @@ int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c
   return splits;
 }
 
+// A traced complex and what it took.
+struct Build {
+  Complex complex;
+  std::vector<int> valence_two;  // its extrema of valence 2 that are critical cells of the input (ids of `cells`)
+  int low_valence = 0;           // its extrema of valence ≤ 2
+  int folded_patches = 0;        // its patches with a node at two corners
+  int cancellations = 0, anticancellations = 0;
+};
+
+// The complex of g (the input gradient) after the first `chosen` greedy
+// cancellations, then (with fix_low_valence) those of valence-1 extrema and
+// of the `forced` valence-2 extrema, traced, then anti-cancelled.
+Build build_complex(DiscreteGradient& g, const CriticalCells& cells, std::size_t chosen, const std::vector<int>& forced,
+                    bool fix_low_valence) {
+  Build out;
+  Simplifier simplifier(cells);
+  std::vector<Cancellation> steps = simplifier.run(std::numeric_limits<double>::infinity(), chosen);
+  if (fix_low_valence) {
+    const auto append = [&](const std::vector<Cancellation>& extra) { steps.insert(steps.end(), extra.begin(), extra.end()); };
+    append(simplifier.cancel_valence_one());
+    append(simplifier.cancel_valence_two(forced));
+    append(simplifier.cancel_valence_one());
+  }
+  for (const Cancellation& step : steps) {
+    const int s = step.saddle, x = step.extremum;
+    if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
+    else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
+  }
+  out.cancellations = static_cast<int>(steps.size());
+
+  auto tracer = std::make_unique<Tracer>(g);
+  out.complex = tracer->build();
+  if (out.complex.counts().saddle == 0) {
+    if (!add_first_saddle(g, *tracer))
+      throw NumericalError("the mesh is too coarse for a complex with a saddle (" +
+                           std::to_string(g.mesh().num_vertices()) + " vertices)");
+    ++out.anticancellations;
+    tracer = std::make_unique<Tracer>(g);
+    out.complex = tracer->build();
+  }
+  if (fix_low_valence) {
+    constexpr int kRounds = 8;
+    for (int round = 0; round < kRounds; ++round) {
+      const int splits = anticancel_round(g, *tracer, out.complex);
+      if (splits == 0) break;
+      out.anticancellations += splits;
+      tracer = std::make_unique<Tracer>(g);
+      out.complex = tracer->build();
+    }
+  }
+  const std::vector<int> valence = out.complex.node_valences();
+  for (std::size_t n = 0; n < out.complex.nodes.size(); ++n)
+    out.low_valence += out.complex.nodes[n].type != NodeType::Saddle && valence[n] <= 2;
+  for (const auto& patch : out.complex.patches)
+    out.folded_patches += patch.nodes[0] == patch.nodes[2] || patch.nodes[1] == patch.nodes[3];
+  for (std::size_t x = 0; x < cells.extremum_cell.size(); ++x) {
+    const int cell = cells.extremum_cell[x];
+    const int node = cells.extremum_is_max[x] ? tracer->node_of_face[cell] : tracer->node_of_vertex[cell];
+    if (node >= 0 && valence[node] == 2) out.valence_two.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
 }  // namespace
 
 Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>& f, const MorseSmaleOptions& options) {
@@ -774,8 +864,8 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
   if (options.persistence && !(*options.persistence >= 0))
     throw UsageError("the persistence threshold must be a non-negative fraction of the range");
 
-  DiscreteGradient g(mesh, f);
-  const CriticalCells cells = critical_cells(g);
+  DiscreteGradient initial(mesh, f);
+  const CriticalCells cells = critical_cells(initial);
   const auto [lo_it, hi_it] = std::minmax_element(f.begin(), f.end());
   const double range = *hi_it - *lo_it;
 
@@ -814,48 +904,33 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
       }
     }
   }
-  // Replay the chosen prefix (the order is deterministic), then remove valence-1 extrema.
-  Simplifier simplifier(cells);
-  steps = simplifier.run(std::numeric_limits<double>::infinity(), chosen);
-  if (options.fix_low_valence) {
-    const std::vector<Cancellation> extra = simplifier.cancel_valence_one();
-    steps.insert(steps.end(), extra.begin(), extra.end());
+  // Replay the chosen prefix (the order is deterministic), remove valence-1
+  // extrema, trace and anti-cancel. Extrema left at valence 2 are then
+  // cancelled from the start and the complex rebuilt, kept while that leaves
+  // fewer extrema of valence ≤ 2 and no more patches with a node at two
+  // corners (on a sphere's quadrupole, whose four extrema all have valence 2,
+  // it would leave one saddle at two corners of both patches).
+  constexpr int kValenceTwoRebuilds = 4;
+  Build built = build_complex(initial, cells, chosen, {}, options.fix_low_valence);
+  std::vector<int> forced = built.valence_two;  // extrema (ids of `cells`) of valence 2 to cancel
+  for (int rebuild = 0; options.fix_low_valence && !forced.empty() && rebuild < kValenceTwoRebuilds; ++rebuild) {
+    DiscreteGradient g(mesh, f);
+    Build next = build_complex(g, cells, chosen, forced, true);
+    if (next.low_valence >= built.low_valence || next.folded_patches > built.folded_patches) break;
+    built = std::move(next);
+    const std::size_t known = forced.size();
+    for (int x : built.valence_two)
+      if (std::find(forced.begin(), forced.end(), x) == forced.end()) forced.push_back(x);
+    if (forced.size() == known) break;
   }
-  for (const Cancellation& step : steps) {
-    const int s = step.saddle, x = step.extremum;
-    if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
-    else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
-  }
-  info.cancellations = static_cast<int>(steps.size());
-
-  auto tracer = std::make_unique<Tracer>(g);
-  Complex c = tracer->build();
-  if (c.counts().saddle == 0) {
-    if (!add_first_saddle(g, *tracer))
-      throw NumericalError("the mesh is too coarse for a complex with a saddle (" + std::to_string(mesh.num_vertices()) +
-                           " vertices)");
-    ++info.anticancellations;
-    tracer = std::make_unique<Tracer>(g);
-    c = tracer->build();
-  }
-  if (options.fix_low_valence) {
-    constexpr int kRounds = 8;
-    for (int round = 0; round < kRounds; ++round) {
-      const int splits = anticancel_round(g, *tracer, c);
-      if (splits == 0) break;
-      info.anticancellations += splits;
-      tracer = std::make_unique<Tracer>(g);
-      c = tracer->build();
-    }
-  }
+  Complex c = std::move(built.complex);
+  info.cancellations = built.cancellations;
+  info.anticancellations = built.anticancellations;
   c.kind = complex::ComplexKind::Primal;
   c.mesh_fingerprint = mesh::fingerprint(mesh);
   c.mesh_vertices = mesh.num_vertices();
   info.after = c.counts();
-  int low_after = 0;
-  const std::vector<int> valence = c.node_valences();
-  for (std::size_t n = 0; n < c.nodes.size(); ++n) low_after += c.nodes[n].type != NodeType::Saddle && valence[n] <= 2;
-  info.low_valence_after = low_after;
+  info.low_valence_after = built.low_valence;
   c.simplification = info;
   try {
     complex::validate_complex(mesh, c, "Morse-Smale complex");

@@ -10,8 +10,11 @@
 // reversal, so the arcs of the simplified complex are again V-paths and hence
 // embedded along mesh edges, merging but never crossing → cancellation of
 // every valence-1 extremum (always possible; such a node would make a patch
-// with a slit) → anti-cancellations for extrema of valence 2 → geometry,
-// patches and vertex ownership.
+// with a slit) → anti-cancellations for extrema of valence 2 → those still
+// of valence 2 cancelled with a saddle whatever their persistence, and the
+// complex rebuilt, when that leaves fewer of them (two patches sharing two
+// sides make a straight or inverted corner in any grid) → geometry, patches
+// and vertex ownership.
 //
 // Geometry of the result (complex.h for the format). An arc touches nodes
 // only at its ends, so nodes avoid the vertices other arcs pass through:
@@ -46,7 +49,8 @@ struct MorseSmaleOptions {
   double max_threshold = 0.005;
   // Cancel valence-1 extrema and anti-cancel the highest-valence neighbour
   // (valence ≥ 4) of each remaining extremum of valence 2 (§4.2, last
-  // paragraph), in up to 8 rounds. Independently of this flag, a complex
+  // paragraph), in up to 8 rounds; cancel those left (up to 4 rebuilds).
+  // Independently of this flag, a complex
   // without saddles (e.g. the height function of a sphere) always gets one
   // saddle by anti-cancellation, so that it has patches.
   bool fix_low_valence = true;

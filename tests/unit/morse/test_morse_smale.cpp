@@ -40,6 +40,16 @@ void check_all_eigenvectors(const mesh::TriMesh& mesh, int first, int last) {
     REQUIRE(n.min + n.max - n.saddle == mesh.euler_characteristic());
     REQUIRE(c.patches.size() == 2u * n.saddle);
     require_consistent_ownership(mesh, c);
+    // §4.2: valence-2 extrema are the one configuration no grid samples well
+    // (two patches sharing two sides); none is left once there are saddles
+    // enough for every extremum to have three arcs (not so for the sphere's
+    // first 8 eigenvectors, with one or two saddles).
+    if (4 * n.saddle >= 3 * (n.min + n.max)) {
+      const std::vector<int> valence = c.node_valences();
+      for (std::size_t node = 0; node < c.nodes.size(); ++node)
+        if (c.nodes[node].type != NodeType::Saddle) REQUIRE(valence[node] >= 3);
+      REQUIRE(c.simplification.low_valence_after == 0);
+    }
   }
 }
 
