@@ -101,16 +101,26 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
   // of max_candidates at a time, until max_candidates have relaxed (a complex
   // the relaxation cannot chart does not use up a place). Batches do not depend
   // on the thread count, so neither does the result.
+  // Primal and quasi-dual complexes take turns: a dual has half the patches
+  // of its primal, so by patch count alone the primal ones would fill every
+  // place, yet the remesh density adapts to either, and the paper finds the
+  // dual family better on some shapes (the torus, Fig. 8).
   std::vector<int> order_to_relax;
-  for (int i = 0; i < static_cast<int>(work.size()); ++i)
-    if (work[i].candidate.failure.empty()) order_to_relax.push_back(i);
-  if (options.target_patches) {
-    const int target = *options.target_patches;
-    auto closeness = [&](int i) {
-      return std::make_pair(has_valence_two_node(work[i].complex), std::abs(work[i].candidate.patches - target));
-    };
-    std::stable_sort(order_to_relax.begin(), order_to_relax.end(),
-                     [&](int a, int b) { return closeness(a) < closeness(b); });
+  {
+    std::vector<int> by_kind[2];
+    for (int i = 0; i < static_cast<int>(work.size()); ++i)
+      if (work[i].candidate.failure.empty()) by_kind[i % 2].push_back(i);  // work: primal, dual, primal, …
+    if (options.target_patches) {
+      const int target = *options.target_patches;
+      auto closeness = [&](int i) {
+        return std::make_pair(has_valence_two_node(work[i].complex), std::abs(work[i].candidate.patches - target));
+      };
+      for (auto& list : by_kind)
+        std::stable_sort(list.begin(), list.end(), [&](int a, int b) { return closeness(a) < closeness(b); });
+    }
+    for (std::size_t k = 0; k < std::max(by_kind[0].size(), by_kind[1].size()); ++k)
+      for (const auto& list : by_kind)
+        if (k < list.size()) order_to_relax.push_back(list[k]);
   }
   const int batch = options.target_patches ? options.max_candidates : static_cast<int>(order_to_relax.size());
   int relaxed = 0;

@@ -1,5 +1,6 @@
 // Complex selection (§5.4): ranking by distortion after one relaxation step,
 // complexes with valence-2 nodes after all others.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "morse/morse_fixtures.h"
@@ -54,4 +55,26 @@ TEST_CASE("complexes with a valence-2 node rank after every other relaxed one", 
   REQUIRE(with_valence_two > 0);  // the second harmonics: four extrema of valence 2
   REQUIRE(without > 0);
   REQUIRE_FALSE(has_valence_two_node(selection.winner));
+}
+
+TEST_CASE("with a patch target, primal and quasi-dual complexes share the places to relax", "[select]") {
+  // The quasi-dual has half the patches of its primal: by closeness to the
+  // target alone, every place would go to primal complexes.
+  const mesh::TriMesh torus = mesh::make_torus(40, 40);
+  const spectral::EigenFile eigs = test::smallest_eigen_file(torus, 34);
+  select::SelectOptions options;
+  for (int i = 20; i < 34; ++i) options.vectors.push_back(i);
+  options.threads = 2;
+  options.max_candidates = 4;
+  int largest_primal = 0;
+  for (int i : options.vectors)
+    largest_primal = std::max(largest_primal, static_cast<int>(morse::morse_smale_complex(torus, test::column(eigs.vectors, i))
+                                                                   .patches.size()));
+  options.target_patches = largest_primal;
+  const select::Selection selection = select::select_complex(torus, eigs, "torus eigs", options);
+  int primal = 0, dual = 0;
+  for (const select::Candidate& c : selection.ranking)
+    if (c.relaxed) ++(c.kind == complex::ComplexKind::Dual ? dual : primal);
+  REQUIRE(primal == 2);
+  REQUIRE(dual == 2);
 }
