@@ -194,9 +194,13 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     // Fitted (it changes the distance to the input the choice looks at) but
     // unfaired: fairing keeps validity and that distance, so the choice is
     // the same without it, and only the chosen mesh is faired.
-    run.require_success(step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
-                             {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
-                              "0", "--threads", std::to_string(context.threads), "-o", attempt.quads}));
+    const StageRun remesh = step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
+                                 {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
+                                  "0", "--threads", std::to_string(context.threads), "-o", attempt.quads});
+    // A parameterization that cannot be sampled (a patch relaxed away to no
+    // triangle of its own): this candidate only.
+    if (remesh.status == kExitDataError) return out;
+    run.require_success(remesh);
     run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",
                              {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
                               std::to_string(context.threads)}));
@@ -375,8 +379,8 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     }
   }
   if (!best)
-    throw StageFailed("no candidate could be relaxed (ssq-relax exited with status 1 on each of " +
-                          std::to_string(tried) + ")" + run.where(),
+    throw StageFailed("no candidate could be relaxed and remeshed (ssq-relax exited with status 1, or ssq-remesh with " +
+                          std::to_string(kExitDataError) + ", on each of " + std::to_string(tried) + ")" + run.where(),
                       1);
   report.choice = best->candidate;
   const std::string quads = run.file("quads" + context.extension);
