@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   std::optional<int> vector;
   std::optional<double> persistence;
   bool stats = false, keep_low_valence = false;
+  int split_valence = morse::MorseSmaleOptions{}.split_valence;
 
   auto app = cli::make_app("ssq-msc", "Morse-Smale complex of an eigenvector or scalar field (primal base complex, §4)");
   app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY); - for stdin")->required();
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
                   "Fixed noise threshold as a fraction of the range (0.002 = 0.2%) instead of the automatic choice")
       ->check(CLI::NonNegativeNumber);
   app->add_flag("--keep-low-valence", keep_low_valence, "Leave extrema of valence <= 2 as they are (no cancellation or anti-cancellation)");
+  app->add_option("--split-valence", split_valence,
+                  "Split extrema of at least this valence (>= 6) in two by anti-cancellation; 0: never")
+      ->capture_default_str();
   app->add_flag("--stats", stats, "Print counts, valence histogram and threshold on stderr");
   app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)");
 
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
     morse::MorseSmaleOptions options;
     options.persistence = persistence;
     options.fix_low_valence = !keep_low_valence;
+    options.split_valence = split_valence;
     const auto start = std::chrono::steady_clock::now();
     complex::Complex c = morse::morse_smale_complex(mesh, f, options);
     c.source = source;
@@ -66,7 +71,7 @@ int main(int argc, char** argv) {
               " patches in " + std::to_string(seconds) + " s");
 
     io::Json parameters = {{"mesh", io::display_name(mesh_path)}, {"persistence", persistence ? io::Json(*persistence) : io::Json()},
-                           {"keep_low_valence", keep_low_valence}};
+                           {"keep_low_valence", keep_low_valence}, {"split_valence", split_valence}};
     if (vector) parameters["vector"] = *vector;
     const io::Json document = complex::to_json(c, io::document_header("complex", 1, "ssq-msc", parameters));
     io::validate_document(document, io::display_name(output, true), "complex");

@@ -693,97 +693,159 @@ bool add_first_saddle(DiscreteGradient& g, const Tracer& tracer) {
   return true;
 }
 
-// One round of anti-cancellations. For every extremum E of valence ≤ 2, a
-// neighbouring extremum X of the other kind (across a patch, highest valence
-// first) of valence k ≥ 4 is split in two along one of the two arcs that bound
-// their common patch, at a cell where between 2 and k−2 of X's arcs run
-// together: the new saddle borders that patch, so E gains an arc, and neither
+// Anti-cancellation of an extremum X of valence k ≥ 4 (§4.2): X is split in
+// two along one of the two arcs that bound a patch with X at a corner, at a
+// cell where between 2 and k−2 of X's arcs run together, so that the new
+// saddle borders that patch (its opposite corner gains an arc) and neither
 // part of X drops below valence 3. A minimum X is split at a vertex of its
-// descending tree (the vertex becomes a minimum, its edge a saddle); a maximum
-// X at a triangle of its ascending strips (the triangle becomes a maximum, its
-// edge a saddle). Each node takes part in one split per round. Returns the
-// number of splits.
-int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c) {
-  const mesh::TriMesh& mesh = g.mesh();
-  const std::vector<int> valence = c.node_valences();
-  const int nn = static_cast<int>(c.nodes.size()), nv = mesh.num_vertices();
-  std::vector<char> is_node(nv, 0), is_extremum(nv, 0), busy(nn, 0);
-  for (const auto& n : c.nodes) {
-    is_node[n.vertex] = 1;
-    is_extremum[n.vertex] |= n.type != NodeType::Saddle;
-  }
-  std::vector<int> count_vertex(nv, 0), count_face(mesh.num_faces(), 0);
-  int splits = 0;
-  for (int e = 0; e < nn; ++e) {
-    if (c.nodes[e].type == NodeType::Saddle || valence[e] > 2 || busy[e]) continue;
-    const bool split_min = c.nodes[e].type == NodeType::Max;
-    std::vector<std::pair<int, int>> options;  // (patch, neighbour X)
-    for (int p = 0; p < static_cast<int>(c.patches.size()); ++p) {
-      const auto& nodes = c.patches[p].nodes;
-      if (nodes[split_min ? 2 : 0] == e) options.push_back({p, nodes[split_min ? 0 : 2]});
+// descending tree (the vertex becomes a minimum, its edge a saddle); a
+// maximum X at a triangle of its ascending strips (the triangle becomes a
+// maximum, its edge a saddle).
+class Splitter {
+ public:
+  Splitter(DiscreteGradient& g, const Tracer& tracer, const Complex& c)
+      : g_(g), tracer_(tracer), c_(c), mesh_(g.mesh()), is_node_(mesh_.num_vertices(), 0),
+        is_extremum_(mesh_.num_vertices(), 0), count_vertex_(mesh_.num_vertices(), 0),
+        count_face_(mesh_.num_faces(), 0) {
+    for (const auto& n : c.nodes) {
+      is_node_[n.vertex] = 1;
+      is_extremum_[n.vertex] |= n.type != NodeType::Saddle;
     }
+  }
+
+  struct Split {
+    int cell = -1;    // vertex (X a minimum) or triangle (X a maximum); -1: none
+    int smaller = 0;  // valence of the smaller part of X
+  };
+
+  // The most balanced split of X (valence k) at patch p, leaving both parts
+  // at valence `least` or more.
+  Split best_split(int p, int x, int k, int least) {
+    const bool split_min = c_.nodes[x].type == NodeType::Min;
+    const complex::Patch& patch = c_.patches[p];
+    // The two arcs of the patch that end at X: [m, s1, M, s2] has arcs m–s1, s1–M, M–s2, s2–m.
+    const int side_arc[2] = {split_min ? patch.arcs[0] : patch.arcs[1], split_min ? patch.arcs[3] : patch.arcs[2]};
+    Split best;
+    const auto consider = [&](int cell, int group) {
+      const int smaller = std::min(group + 1, k - group + 1);
+      if (group >= least - 1 && k - group >= least - 1 && smaller > best.smaller)
+        best = {cell, smaller};
+    };
+    if (split_min) {
+      for (const auto& arc : c_.arcs)
+        if (arc.nodes[1] == x)
+          for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) ++count_vertex_[arc.path[i]];
+      for (int j = 0; j < 2; ++j) {
+        const auto& path = c_.arcs[side_arc[j]].path;
+        const auto& other = c_.arcs[side_arc[1 - j]].path;
+        for (std::size_t i = 1; i + 2 < path.size(); ++i) {
+          const int v = path[i], u = path[i + 1];
+          if (is_node_[v] || is_extremum_[u] || g_.descend(v) != u) continue;
+          if (std::find(other.begin(), other.end(), v) != other.end()) continue;  // past the merge
+          consider(v, count_vertex_[v]);
+        }
+      }
+      for (const auto& arc : c_.arcs)
+        if (arc.nodes[1] == x)
+          for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) count_vertex_[arc.path[i]] = 0;
+    } else {
+      for (int a = 0; a < static_cast<int>(c_.arcs.size()); ++a)
+        if (c_.arcs[a].nodes[1] == x)
+          for (int t : tracer_.arc_faces[a]) ++count_face_[t];
+      for (int j = 0; j < 2; ++j) {
+        const auto& faces = tracer_.arc_faces[side_arc[j]];
+        const auto& other = tracer_.arc_faces[side_arc[1 - j]];
+        for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
+          const int t = faces[i], edge = g_.face_edge(t);
+          if (edge < 0 || std::find(other.begin(), other.end(), t) != other.end()) continue;
+          const int top = tracer_.highest_vertex(t);
+          const int h = mesh_.edge_halfedge(edge);
+          int a = mesh_.tail(h), b = mesh_.head(h);
+          if (lower(g_.values(), a, b)) std::swap(a, b);
+          if (a == top || is_extremum_[a]) std::swap(a, b);
+          if (is_node_[top] || a == top || is_extremum_[a]) continue;
+          consider(t, count_face_[t]);
+        }
+      }
+      for (int a = 0; a < static_cast<int>(c_.arcs.size()); ++a)
+        if (c_.arcs[a].nodes[1] == x)
+          for (int t : tracer_.arc_faces[a]) count_face_[t] = 0;
+    }
+    return best;
+  }
+
+  void apply(int x, const Split& split) {
+    if (c_.nodes[x].type == NodeType::Min) g_.split_vertex(split.cell);
+    else g_.split_face(split.cell);
+  }
+
+ private:
+  DiscreteGradient& g_;
+  const Tracer& tracer_;
+  const Complex& c_;
+  const mesh::TriMesh& mesh_;
+  std::vector<char> is_node_, is_extremum_;
+  std::vector<int> count_vertex_, count_face_;
+};
+
+// The patches with extremum x at a corner, with the extremum at the opposite corner.
+std::vector<std::pair<int, int>> patches_at(const Complex& c, int x) {
+  const int corner = c.nodes[x].type == NodeType::Min ? 0 : 2;
+  std::vector<std::pair<int, int>> out;
+  for (int p = 0; p < static_cast<int>(c.patches.size()); ++p)
+    if (c.patches[p].nodes[corner] == x) out.push_back({p, c.patches[p].nodes[2 - corner]});
+  return out;
+}
+
+// One round of anti-cancellations. For every extremum E of valence ≤ 2 (with
+// raise_low_valence), a
+// neighbouring extremum X of the other kind (across a patch, highest valence
+// first) of valence k ≥ 4 is split so that E gains an arc. Then every
+// extremum X of valence ≥ `split_valence` (0: none) is split as evenly as
+// possible into parts of valence 4 or more, at the patch whose opposite
+// corner has the lowest valence: a node of high valence has sectors of
+// 360°/k, and its arcs tend to leave it together (merged), which the
+// relaxation cannot always part; a valence-6 node becomes two regular ones.
+// Each node takes part in one split per round. Returns the number of splits.
+int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c, bool raise_low_valence,
+                     int split_valence) {
+  const std::vector<int> valence = c.node_valences();
+  const int nn = static_cast<int>(c.nodes.size());
+  std::vector<char> busy(nn, 0);
+  Splitter splitter(g, tracer, c);
+  int splits = 0;
+  const auto split = [&](int x, int p, const Splitter::Split& s) {
+    splitter.apply(x, s);
+    busy[x] = 1;
+    for (int n : c.patches[p].nodes) busy[n] = 1;
+    ++splits;
+  };
+  for (int e = 0; e < nn && raise_low_valence; ++e) {
+    if (c.nodes[e].type == NodeType::Saddle || valence[e] > 2 || busy[e]) continue;
+    std::vector<std::pair<int, int>> options;  // (patch, neighbour X)
+    for (auto [p, x] : patches_at(c, e)) options.push_back({p, x});
     std::stable_sort(options.begin(), options.end(),
                      [&](const auto& a, const auto& b) { return valence[a.second] > valence[b.second]; });
     for (auto [p, x] : options) {
-      const int k = valence[x];
-      if (k < 4 || busy[x]) continue;
-      const complex::Patch& patch = c.patches[p];
-      // The two arcs of the patch that end at X: [m, s1, M, s2] has arcs m–s1, s1–M, M–s2, s2–m.
-      const int side_arc[2] = {split_min ? patch.arcs[0] : patch.arcs[1], split_min ? patch.arcs[3] : patch.arcs[2]};
-      int best = -1, best_balance = 0;
-      if (split_min) {
-        for (const auto& arc : c.arcs)
-          if (arc.nodes[1] == x)
-            for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) ++count_vertex[arc.path[i]];
-        for (int j = 0; j < 2; ++j) {
-          const auto& path = c.arcs[side_arc[j]].path;
-          const auto& other = c.arcs[side_arc[1 - j]].path;
-          for (std::size_t i = 1; i + 2 < path.size(); ++i) {
-            const int v = path[i], u = path[i + 1];
-            if (is_node[v] || is_extremum[u] || g.descend(v) != u) continue;
-            if (std::find(other.begin(), other.end(), v) != other.end()) continue;  // past the merge
-            const int group = count_vertex[v];
-            const int balance = std::min(group + 1, k - group + 1);
-            if (group >= 2 && k - group >= 2 && balance > best_balance) best_balance = balance, best = v;
-          }
-        }
-        for (const auto& arc : c.arcs)
-          if (arc.nodes[1] == x)
-            for (std::size_t i = 1; i + 1 < arc.path.size(); ++i) count_vertex[arc.path[i]] = 0;
-        if (best >= 0) g.split_vertex(best);
-      } else {
-        for (int a = 0; a < static_cast<int>(c.arcs.size()); ++a)
-          if (c.arcs[a].nodes[1] == x)
-            for (int t : tracer.arc_faces[a]) ++count_face[t];
-        for (int j = 0; j < 2; ++j) {
-          const auto& faces = tracer.arc_faces[side_arc[j]];
-          const auto& other = tracer.arc_faces[side_arc[1 - j]];
-          for (std::size_t i = 0; i + 1 < faces.size(); ++i) {
-            const int t = faces[i], edge = g.face_edge(t);
-            if (edge < 0 || std::find(other.begin(), other.end(), t) != other.end()) continue;
-            const int top = tracer.highest_vertex(t);
-            const int h = mesh.edge_halfedge(edge);
-            int a = mesh.tail(h), b = mesh.head(h);
-            if (lower(g.values(), a, b)) std::swap(a, b);
-            if (a == top || is_extremum[a]) std::swap(a, b);
-            if (is_node[top] || a == top || is_extremum[a]) continue;
-            const int group = count_face[t];
-            const int balance = std::min(group + 1, k - group + 1);
-            if (group >= 2 && k - group >= 2 && balance > best_balance) best_balance = balance, best = t;
-          }
-        }
-        for (int a = 0; a < static_cast<int>(c.arcs.size()); ++a)
-          if (c.arcs[a].nodes[1] == x)
-            for (int t : tracer.arc_faces[a]) count_face[t] = 0;
-        if (best >= 0) g.split_face(best);
-      }
-      if (best >= 0) {
-        busy[e] = busy[x] = 1;
-        for (int n : patch.nodes) busy[n] = 1;
-        ++splits;
-        break;
-      }
+      if (valence[x] < 4 || busy[x]) continue;
+      const Splitter::Split s = splitter.best_split(p, x, valence[x], 3);
+      if (s.cell < 0) continue;
+      split(x, p, s);
+      break;
     }
+  }
+  if (split_valence <= 0) return splits;
+  for (int x = 0; x < nn; ++x) {
+    if (c.nodes[x].type == NodeType::Saddle || valence[x] < split_valence || busy[x]) continue;
+    std::tuple<int, int, int> best{0, 0, 0};  // (smaller part, −valence opposite, −patch)
+    Splitter::Split best_split;
+    for (auto [p, e] : patches_at(c, x)) {
+      if (busy[e]) continue;
+      const Splitter::Split s = splitter.best_split(p, x, valence[x], 4);
+      const std::tuple<int, int, int> key{s.smaller, -valence[e], -p};
+      if (s.cell >= 0 && key > best) best = key, best_split = s;
+    }
+    if (best_split.cell >= 0) split(x, -std::get<2>(best), best_split);
   }
   return splits;
 }
@@ -799,9 +861,10 @@ struct Build {
 
 // The complex of g (the input gradient) after the first `chosen` greedy
 // cancellations, then (with fix_low_valence) those of valence-1 extrema and
-// of the `forced` valence-2 extrema, traced, then anti-cancelled.
+// of the `forced` valence-2 extrema, traced, then anti-cancelled (extrema of
+// valence ≤ 2 raised with fix_low_valence, those of valence ≥ split_valence split).
 Build build_complex(DiscreteGradient& g, const CriticalCells& cells, std::size_t chosen, const std::vector<int>& forced,
-                    bool fix_low_valence) {
+                    bool fix_low_valence, int split_valence) {
   Build out;
   Simplifier simplifier(cells);
   std::vector<Cancellation> steps = simplifier.run(std::numeric_limits<double>::infinity(), chosen);
@@ -828,10 +891,10 @@ Build build_complex(DiscreteGradient& g, const CriticalCells& cells, std::size_t
     tracer = std::make_unique<Tracer>(g);
     out.complex = tracer->build();
   }
-  if (fix_low_valence) {
+  if (fix_low_valence || split_valence > 0) {
     constexpr int kRounds = 8;
     for (int round = 0; round < kRounds; ++round) {
-      const int splits = anticancel_round(g, *tracer, out.complex);
+      const int splits = anticancel_round(g, *tracer, out.complex, fix_low_valence, split_valence);
       if (splits == 0) break;
       out.anticancellations += splits;
       tracer = std::make_unique<Tracer>(g);
@@ -863,6 +926,8 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
     if (!std::isfinite(f[v])) throw InputError("the scalar field is not finite at vertex " + std::to_string(v));
   if (options.persistence && !(*options.persistence >= 0))
     throw UsageError("the persistence threshold must be a non-negative fraction of the range");
+  if (options.split_valence != 0 && options.split_valence < 6)
+    throw UsageError("the valence of extrema to split must be 0 (never) or at least 6 (two parts of valence 4)");
 
   DiscreteGradient initial(mesh, f);
   const CriticalCells cells = critical_cells(initial);
@@ -911,11 +976,11 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
   // corners (on a sphere's quadrupole, whose four extrema all have valence 2,
   // it would leave one saddle at two corners of both patches).
   constexpr int kValenceTwoRebuilds = 4;
-  Build built = build_complex(initial, cells, chosen, {}, options.fix_low_valence);
+  Build built = build_complex(initial, cells, chosen, {}, options.fix_low_valence, options.split_valence);
   std::vector<int> forced = built.valence_two;  // extrema (ids of `cells`) of valence 2 to cancel
   for (int rebuild = 0; options.fix_low_valence && !forced.empty() && rebuild < kValenceTwoRebuilds; ++rebuild) {
     DiscreteGradient g(mesh, f);
-    Build next = build_complex(g, cells, chosen, forced, true);
+    Build next = build_complex(g, cells, chosen, forced, true, options.split_valence);
     if (next.low_valence >= built.low_valence || next.folded_patches > built.folded_patches) break;
     built = std::move(next);
     const std::size_t known = forced.size();

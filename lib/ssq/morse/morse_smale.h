@@ -10,7 +10,8 @@
 // reversal, so the arcs of the simplified complex are again V-paths and hence
 // embedded along mesh edges, merging but never crossing → cancellation of
 // every valence-1 extremum (always possible; such a node would make a patch
-// with a slit) → anti-cancellations for extrema of valence 2 → those still
+// with a slit) → anti-cancellations for extrema of valence 2 (and, on
+// request, splits of extrema of high valence) → those still
 // of valence 2 cancelled with a saddle whatever their persistence, and the
 // complex rebuilt, when that leaves fewer of them (two patches sharing two
 // sides make a straight or inverted corner in any grid) → geometry, patches
@@ -54,6 +55,15 @@ struct MorseSmaleOptions {
   // without saddles (e.g. the height function of a sphere) always gets one
   // saddle by anti-cancellation, so that it has patches.
   bool fix_low_valence = true;
+  // Split every extremum of at least this valence (≥ 6) in two by
+  // anti-cancellation, parts of valence 4 or more, up to 8 rounds (0: never):
+  // its sectors are narrow and its arcs tend to leave it merged, which
+  // relaxation does not always part, leaving needle quads at the node. Off by
+  // default: at eigenvector 32 of the shared meshes, split at 6, the remeshes
+  // are valid on 14 of 18 complexes instead of 8, but the driver, which picks
+  // among candidates, got a worse angle σ or distance on four meshes and lost
+  // fertility's valid result.
+  int split_valence = 0;
 };
 
 // \pre mesh closed and connected.

@@ -100,6 +100,42 @@ TEST_CASE("invariants for every eigenvector of the shared genus-2 and genus-3 me
   }
 }
 
+TEST_CASE("with split_valence 6, extrema of valence 6 or more are split into parts of valence 4 or more", "[morse]") {
+  // Eigenvectors of genus-2 and genus-3 surfaces (handles make high-valence
+  // extrema): with the split, fewer extrema of valence >= 6 and fewer corners
+  // in excess of 5 at them; every complex stays valid.
+  int high_off = 0, high_on = 0, excess_off = 0, excess_on = 0, split_complexes = 0;
+  for (int genus : {2, 3}) {
+    const mesh::TriMesh mesh = mesh::make_genus_surface(genus, 5);
+    const Eigen::MatrixXd vectors = test::low_eigenvectors(mesh, 41);
+    for (int i = 1; i <= 40; ++i) {
+      morse::MorseSmaleOptions split;
+      split.split_valence = 6;
+      const complex::Complex a = morse::morse_smale_complex(mesh, test::column(vectors, i));
+      const complex::Complex b = morse::morse_smale_complex(mesh, test::column(vectors, i), split);
+      REQUIRE_NOTHROW(complex::validate_complex(mesh, b));
+      REQUIRE(test::ownership_violations(mesh, b) == 0);
+      const auto count = [](const complex::Complex& c, int& high, int& excess) {
+        const std::vector<int> valence = c.node_valences();
+        for (std::size_t n = 0; n < c.nodes.size(); ++n)
+          if (c.nodes[n].type != NodeType::Saddle && valence[n] >= 6) ++high, excess += valence[n] - 5;
+      };
+      count(a, high_off, excess_off);
+      count(b, high_on, excess_on);
+      split_complexes += b.simplification.anticancellations > a.simplification.anticancellations;
+    }
+  }
+  INFO("extrema of valence >= 6: " << high_off << " -> " << high_on << ", excess corners " << excess_off << " -> "
+                                     << excess_on);
+  REQUIRE(high_off > 0);
+  REQUIRE(split_complexes > 0);
+  REQUIRE(high_on < high_off);
+  REQUIRE(excess_on < excess_off);
+  morse::MorseSmaleOptions five;
+  five.split_valence = 5;  // parts of valence 4 need 6
+  REQUIRE_THROWS_AS(morse::morse_smale_complex(mesh::make_icosphere(1), std::vector<double>(42, 0.0), five), UsageError);
+}
+
 TEST_CASE("noise is simplified back to the clean critical points", "[morse]") {
   const mesh::TriMesh mesh = mesh::make_icosphere(4);
   const Eigen::MatrixXd vectors = test::low_eigenvectors(mesh, 12);
@@ -141,6 +177,7 @@ TEST_CASE("degenerate functions give valid complexes", "[morse]") {
       morse::MorseSmaleOptions none;
       none.persistence = 0.0;
       none.fix_low_valence = false;
+      none.split_valence = 0;
       const complex::Complex raw = morse::morse_smale_complex(*m, *f, none);
       REQUIRE_NOTHROW(complex::validate_complex(*m, raw));
       require_consistent_ownership(*m, raw);
@@ -189,6 +226,7 @@ TEST_CASE("a monkey saddle is split into two simple saddles on its vertex", "[mo
   morse::MorseSmaleOptions raw;
   raw.persistence = 0.0;
   raw.fix_low_valence = false;
+  raw.split_valence = 0;
   const complex::Complex c = morse::morse_smale_complex(torus, f, raw);
   REQUIRE_NOTHROW(complex::validate_complex(torus, c));
   int saddles_at_centre = 0;
