@@ -971,21 +971,22 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
   }
   // Replay the chosen prefix (the order is deterministic), remove valence-1
   // extrema, trace and anti-cancel. Extrema left at valence 2 are then
-  // cancelled from the start and the complex rebuilt, kept while that leaves
-  // fewer extrema of valence ≤ 2 and no more patches with a node at two
-  // corners (on a sphere's quadrupole, whose four extrema all have valence 2,
-  // it would leave one saddle at two corners of both patches).
+  // cancelled from the start and the complex rebuilt (those each rebuild
+  // leaves at valence 2 added), the best kept: fewer extrema of valence ≤ 2
+  // and no more patches with a node at two corners (on a sphere's
+  // quadrupole, whose four extrema all have valence 2, a cancellation would
+  // leave one saddle at two corners of both patches).
   constexpr int kValenceTwoRebuilds = 4;
   Build built = build_complex(initial, cells, chosen, {}, options.fix_low_valence, options.split_valence);
   std::vector<int> forced = built.valence_two;  // extrema (ids of `cells`) of valence 2 to cancel
   for (int rebuild = 0; options.fix_low_valence && !forced.empty() && rebuild < kValenceTwoRebuilds; ++rebuild) {
     DiscreteGradient g(mesh, f);
     Build next = build_complex(g, cells, chosen, forced, true, options.split_valence);
-    if (next.low_valence >= built.low_valence || next.folded_patches > built.folded_patches) break;
-    built = std::move(next);
     const std::size_t known = forced.size();
-    for (int x : built.valence_two)
+    // A cancellation can lower a neighbour to valence 2: the next rebuild cancels it too.
+    for (int x : next.valence_two)
       if (std::find(forced.begin(), forced.end(), x) == forced.end()) forced.push_back(x);
+    if (next.low_valence < built.low_valence && next.folded_patches <= built.folded_patches) built = std::move(next);
     if (forced.size() == known) break;
   }
   Complex c = std::move(built.complex);

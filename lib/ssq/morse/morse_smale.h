@@ -13,7 +13,7 @@
 // with a slit) → anti-cancellations for extrema of valence 2 (and, on
 // request, splits of extrema of high valence) → those still
 // of valence 2 cancelled with a saddle whatever their persistence, and the
-// complex rebuilt, when that leaves fewer of them (two patches sharing two
+// complex rebuilt, kept if that leaves fewer of them (two patches sharing two
 // sides make a straight or inverted corner in any grid) → geometry, patches
 // and vertex ownership.
 //
