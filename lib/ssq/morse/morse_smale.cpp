@@ -822,8 +822,7 @@ int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c
   };
   for (int e = 0; e < nn && raise_low_valence; ++e) {
     if (c.nodes[e].type == NodeType::Saddle || valence[e] > 2 || busy[e]) continue;
-    std::vector<std::pair<int, int>> options;  // (patch, neighbour X)
-    for (auto [p, x] : patches_at(c, e)) options.push_back({p, x});
+    std::vector<std::pair<int, int>> options = patches_at(c, e);  // (patch, neighbour X)
     std::stable_sort(options.begin(), options.end(),
                      [&](const auto& a, const auto& b) { return valence[a.second] > valence[b.second]; });
     for (auto [p, x] : options) {
@@ -837,15 +836,16 @@ int anticancel_round(DiscreteGradient& g, const Tracer& tracer, const Complex& c
   if (split_valence <= 0) return splits;
   for (int x = 0; x < nn; ++x) {
     if (c.nodes[x].type == NodeType::Saddle || valence[x] < split_valence || busy[x]) continue;
-    std::tuple<int, int, int> best{0, 0, 0};  // (smaller part, −valence opposite, −patch)
+    std::pair<int, int> best{0, 0};  // (smaller part, −valence of the opposite corner); the first patch on a tie
     Splitter::Split best_split;
+    int best_patch = -1;
     for (auto [p, e] : patches_at(c, x)) {
       if (busy[e]) continue;
       const Splitter::Split s = splitter.best_split(p, x, valence[x], 4);
-      const std::tuple<int, int, int> key{s.smaller, -valence[e], -p};
-      if (s.cell >= 0 && key > best) best = key, best_split = s;
+      const std::pair<int, int> key{s.smaller, -valence[e]};
+      if (s.cell >= 0 && (best_patch < 0 || key > best)) best = key, best_split = s, best_patch = p;
     }
-    if (best_split.cell >= 0) split(x, -std::get<2>(best), best_split);
+    if (best_patch >= 0) split(x, best_patch, best_split);
   }
   return splits;
 }

@@ -109,7 +109,7 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
   {
     std::vector<int> by_kind[2];
     for (int i = 0; i < static_cast<int>(work.size()); ++i)
-      if (work[i].candidate.failure.empty()) by_kind[i % 2].push_back(i);  // work: primal, dual, primal, …
+      if (work[i].candidate.failure.empty()) by_kind[work[i].candidate.kind == complex::ComplexKind::Dual].push_back(i);
     if (options.target_patches) {
       const int target = *options.target_patches;
       auto closeness = [&](int i) {
