@@ -10,11 +10,24 @@
 
 namespace ssq::mesh {
 
-TriMesh::TriMesh(Vertices V, Faces F) : V_(std::move(V)), F_(std::move(F)) { build_adjacency(); }
+TriMesh::TriMesh(Vertices V, Faces F) : V_(std::move(V)), F_(std::move(F)) {
+  build_adjacency();
+  compute_corner_angles();
+}
 
 void TriMesh::set_positions(const Vertices& V) {
   if (V.rows() != V_.rows()) throw InputError("set_positions: vertex count changed");
   V_ = V;
+  compute_corner_angles();
+}
+
+void TriMesh::compute_corner_angles() {
+  corner_angle_.resize(num_halfedges());
+  for (int h = 0; h < num_halfedges(); ++h) {
+    const Eigen::Vector3d p = position(tail(h));
+    const Eigen::Vector3d a = position(head(h)) - p, b = position(opposite(h)) - p;
+    corner_angle_[h] = std::atan2(a.cross(b).norm(), a.dot(b));
+  }
 }
 
 int TriMesh::genus() const {
@@ -133,6 +146,7 @@ void TriMesh::build_adjacency() {
 
 std::vector<int> TriMesh::outgoing_halfedges(int v) const {
   std::vector<int> result;
+  result.reserve(valence_[v]);
   for (int h = outgoing_[v];;) {
     result.push_back(h);
     h = rotate_ccw(h);
@@ -157,12 +171,6 @@ int TriMesh::halfedge(int from, int to) const {
   for (int h : outgoing_halfedges(from))
     if (head(h) == to) return h;
   return -1;
-}
-
-double TriMesh::corner_angle(int h) const {
-  const Eigen::Vector3d p = position(tail(h));
-  const Eigen::Vector3d a = position(head(h)) - p, b = position(opposite(h)) - p;
-  return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 Eigen::Vector3d TriMesh::face_normal(int f) const {

@@ -61,8 +61,9 @@ class TriMesh {
   std::vector<int> one_ring(int v) const;
   // The half-edge from → to, -1 when they are not adjacent.
   int halfedge(int from, int to) const;
-  // Interior angle of face(h) at tail(h), in radians.
-  double corner_angle(int h) const;
+  // Interior angle of face(h) at tail(h), in radians (computed with the positions:
+  // the Morse-Smale tracing asks for every corner of the mesh at each build).
+  double corner_angle(int h) const { return corner_angle_[h]; }
   int valence(int v) const { return valence_[v]; }
 
   // Boundary loops as vertex sequences, each following the boundary half-edges.
@@ -76,6 +77,7 @@ class TriMesh {
 
  private:
   void build_adjacency();
+  void compute_corner_angles();
 
   Vertices V_;
   Faces F_;
@@ -84,6 +86,7 @@ class TriMesh {
   std::vector<int> halfedge_of_edge_;
   std::vector<int> outgoing_;
   std::vector<int> valence_;
+  std::vector<double> corner_angle_;  // per half-edge
   std::vector<char> is_boundary_vertex_;
   std::vector<std::vector<int>> boundary_loops_;
   int num_edges_ = 0;

@@ -259,6 +259,7 @@ struct Tracer {
   std::vector<std::vector<int>> arc_faces;           // the triangle strip of each ascending arc
   std::vector<char> node_vertex;                     // vertices hosting a node
   std::vector<int> max_vertex_of_face;               // vertex of the maximum at a max triangle
+  std::vector<std::array<int, 4>> patch_darts_;      // of the last build: the darts round each patch
 
   explicit Tracer(const DiscreteGradient& gradient) : g(gradient), mesh(gradient.mesh()), f(gradient.values()) {}
 
@@ -413,9 +414,16 @@ struct Tracer {
       c.patches.push_back(p);
       patch_darts.push_back(darts);
     }
-    if (ns > 0) assign_vertices(c, patch_darts);  // without saddles there are no patches to own vertices
-    else c.vertex_patch.assign(nv, -1);
+    patch_darts_ = std::move(patch_darts);
     return c;
+  }
+
+  // Patch of every vertex of the complex build() returned. Kept apart because
+  // anti-cancellation rebuilds the complex several times and needs only its
+  // arcs and patches: only the complex kept gets its vertices.
+  void assign_vertices(Complex& c) const {
+    if (c.patches.empty()) c.vertex_patch.assign(mesh.num_vertices(), -1);  // no saddle: no patch to own them
+    else assign_vertices(c, patch_darts_);
   }
 
   // Breadth first from the ends of edge a-b to the nearest vertex that hosts no extremum.
@@ -597,7 +605,7 @@ struct Tracer {
   // corners are joined across edges not on descending separatrices and along
   // edges not crossed by ascending ones; each region is then named by the
   // corners beside its saddles.
-  void assign_vertices(Complex& c, const std::vector<std::array<int, 4>>& patch_darts) {
+  void assign_vertices(Complex& c, const std::vector<std::array<int, 4>>& patch_darts) const {
     const int nh = mesh.num_halfedges();
     std::vector<int> parent(nh);
     std::iota(parent.begin(), parent.end(), 0);
@@ -654,13 +662,17 @@ struct Tracer {
     for (int h = 0; h < nh; ++h)
       if (!on_arc[mesh.tail(h)] && !on_arc[mesh.head(h)] && !is_node[mesh.tail(h)] && !is_node[mesh.head(h)])
         component[find_root(component, mesh.tail(h))] = find_root(component, mesh.head(h));
-    std::map<std::pair<int, int>, int> votes;  // (component, patch) → vertices
+    // (component, patch) of every such vertex, sorted: each run is one patch's votes.
+    std::vector<std::pair<int, int>> votes;
     for (int v = 0; v < mesh.num_vertices(); ++v)
-      if (!on_arc[v] && !is_node[v]) ++votes[{find_root(component, v), c.vertex_patch[v]}];
-    std::map<int, std::pair<int, int>> winner;  // component → (vertices, patch)
-    for (const auto& [key, count] : votes) {
-      auto& w = winner[key.first];
-      if (count > w.first) w = {count, key.second};
+      if (!on_arc[v] && !is_node[v]) votes.push_back({find_root(component, v), c.vertex_patch[v]});
+    std::sort(votes.begin(), votes.end());
+    std::vector<std::pair<int, int>> winner(mesh.num_vertices(), {0, -1});  // component → (vertices, patch)
+    for (std::size_t i = 0, j = 0; i < votes.size(); i = j) {
+      while (j < votes.size() && votes[j] == votes[i]) ++j;
+      auto& w = winner[votes[i].first];
+      const int count = static_cast<int>(j - i);
+      if (count > w.first) w = {count, votes[i].second};  // ties: the lower patch
     }
     for (int v = 0; v < mesh.num_vertices(); ++v)
       if (!on_arc[v] && !is_node[v]) c.vertex_patch[v] = winner[find_root(component, v)].second;
@@ -901,6 +913,7 @@ Build build_complex(DiscreteGradient& g, const CriticalCells& cells, std::size_t
       out.complex = tracer->build();
     }
   }
+  tracer->assign_vertices(out.complex);
   const std::vector<int> valence = out.complex.node_valences();
   for (std::size_t n = 0; n < out.complex.nodes.size(); ++n)
     out.low_valence += out.complex.nodes[n].type != NodeType::Saddle && valence[n] <= 2;

@@ -192,3 +192,30 @@ TEST_CASE("the bundled and shared meshes load with their documented topology", "
     CHECK(m.genus() == e.genus);
   }
 }
+
+TEST_CASE("corner angles sum to pi in every face and to 2 pi round a flat vertex, and follow new positions", "[mesh]") {
+  auto mesh = mesh::make_torus(12, 8);
+  auto check_faces = [](const mesh::TriMesh& m) {
+    for (int f = 0; f < m.num_faces(); ++f)
+      CHECK(m.corner_angle(3 * f) + m.corner_angle(3 * f + 1) + m.corner_angle(3 * f + 2) == Approx(M_PI));
+  };
+  check_faces(mesh);
+  // The angles round an inner vertex of a planar grid sum to 2π.
+  const mesh::TriMesh flat = mesh::make_grid(5);
+  int centre = -1;
+  for (int v = 0; v < flat.num_vertices() && centre < 0; ++v)
+    if (!flat.is_boundary_vertex(v)) centre = v;
+  REQUIRE(centre >= 0);
+  double sum = 0;
+  for (int h : flat.outgoing_halfedges(centre)) sum += flat.corner_angle(h);
+  CHECK(sum == Approx(2 * M_PI));
+  // Stretching x by 3 changes the angles; the mesh reports the new ones.
+  auto V = mesh.V();
+  V.col(0) *= 3;
+  const double before = mesh.corner_angle(0);
+  mesh.set_positions(V);
+  check_faces(mesh);
+  const Eigen::Vector3d p = V.row(mesh.tail(0)), a = V.row(mesh.head(0)), b = V.row(mesh.opposite(0));
+  CHECK(mesh.corner_angle(0) == Approx(std::acos((a - p).normalized().dot((b - p).normalized()))));
+  CHECK(mesh.corner_angle(0) != Approx(before));
+}
