@@ -871,26 +871,31 @@ struct Build {
   int cancellations = 0, anticancellations = 0;
 };
 
-// The complex of g (the input gradient) after the first `chosen` greedy
-// cancellations, then (with fix_low_valence) those of valence-1 extrema and
-// of the `forced` valence-2 extrema, traced, then anti-cancelled (extrema of
-// valence ≤ 2 raised with fix_low_valence, those of valence ≥ split_valence split).
-Build build_complex(DiscreteGradient& g, const CriticalCells& cells, std::size_t chosen, const std::vector<int>& forced,
-                    bool fix_low_valence, int split_valence) {
+void apply(DiscreteGradient& g, const CriticalCells& cells, const Cancellation& step) {
+  const int s = step.saddle, x = step.extremum;
+  if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
+  else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
+}
+
+// The complex after the first `chosen` greedy cancellations (already applied
+// to `prefix`, the gradient every build starts from), then (with
+// fix_low_valence) those of valence-1 extrema and of the `forced` valence-2
+// extrema, traced, then anti-cancelled (extrema of valence ≤ 2 raised with
+// fix_low_valence, those of valence ≥ split_valence split).
+Build build_complex(const DiscreteGradient& prefix, const CriticalCells& cells, std::size_t chosen,
+                    const std::vector<int>& forced, bool fix_low_valence, int split_valence) {
   Build out;
   Simplifier simplifier(cells);
   std::vector<Cancellation> steps = simplifier.run(std::numeric_limits<double>::infinity(), chosen);
+  const std::size_t applied = steps.size();
   if (fix_low_valence) {
     const auto append = [&](const std::vector<Cancellation>& extra) { steps.insert(steps.end(), extra.begin(), extra.end()); };
     append(simplifier.cancel_valence_one());
     append(simplifier.cancel_valence_two(forced));
     append(simplifier.cancel_valence_one());
   }
-  for (const Cancellation& step : steps) {
-    const int s = step.saddle, x = step.extremum;
-    if (cells.extremum_is_max[x]) g.cancel_maximum(cells.saddle_edge[s], cells.extremum_cell[x]);
-    else g.cancel_minimum(cells.saddle_edge[s], cells.extremum_cell[x]);
-  }
+  DiscreteGradient g = prefix;
+  for (std::size_t k = applied; k < steps.size(); ++k) apply(g, cells, steps[k]);
   out.cancellations = static_cast<int>(steps.size());
 
   auto tracer = std::make_unique<Tracer>(g);
@@ -982,19 +987,25 @@ Complex morse_smale_complex(const mesh::TriMesh& mesh, const std::vector<double>
       }
     }
   }
-  // Replay the chosen prefix (the order is deterministic), remove valence-1
-  // extrema, trace and anti-cancel. Extrema left at valence 2 are then
+  // Replay the chosen prefix once (the order is deterministic) into the
+  // gradient every build starts from; each build removes valence-1
+  // extrema, traces and anti-cancels. Extrema left at valence 2 are then
   // cancelled from the start and the complex rebuilt (those each rebuild
   // leaves at valence 2 added), the best kept: fewer extrema of valence ≤ 2
   // and no more patches with a node at two corners (on a sphere's
   // quadrupole, whose four extrema all have valence 2, a cancellation would
   // leave one saddle at two corners of both patches).
   constexpr int kValenceTwoRebuilds = 4;
-  Build built = build_complex(initial, cells, chosen, {}, options.fix_low_valence, options.split_valence);
+  DiscreteGradient& prefix = initial;  // `cells` keeps what the initial gradient was needed for
+  {
+    Simplifier simplifier(cells);
+    for (const Cancellation& step : simplifier.run(std::numeric_limits<double>::infinity(), chosen))
+      apply(prefix, cells, step);
+  }
+  Build built = build_complex(prefix, cells, chosen, {}, options.fix_low_valence, options.split_valence);
   std::vector<int> forced = built.valence_two;  // extrema (ids of `cells`) of valence 2 to cancel
   for (int rebuild = 0; options.fix_low_valence && !forced.empty() && rebuild < kValenceTwoRebuilds; ++rebuild) {
-    DiscreteGradient g(mesh, f);
-    Build next = build_complex(g, cells, chosen, forced, true, options.split_valence);
+    Build next = build_complex(prefix, cells, chosen, forced, true, options.split_valence);
     const std::size_t known = forced.size();
     // A cancellation can lower a neighbour to valence 2: the next rebuild cancels it too.
     for (int x : next.valence_two)
