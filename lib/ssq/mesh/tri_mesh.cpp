@@ -114,6 +114,19 @@ void TriMesh::build_adjacency() {
                        " faces form more than one fan");
     valence_[v] = count + (is_boundary_vertex_[v] ? 1 : 0);
   }
+  // The fans, stored once: the Morse-Smale tracing and the relaxation walk them
+  // for every vertex many times over.
+  fan_offset_.assign(nv + 1, 0);
+  fan_halfedges_.clear();
+  fan_halfedges_.reserve(nh);
+  for (int v = 0; v < nv; ++v) {
+    for (int h = outgoing_[v];;) {
+      fan_halfedges_.push_back(h);
+      h = rotate_ccw(h);
+      if (h < 0 || h == outgoing_[v]) break;
+    }
+    fan_offset_[v + 1] = static_cast<int>(fan_halfedges_.size());
+  }
 
   // Boundary loops: follow boundary half-edges head to head.
   boundary_loops_.clear();
@@ -142,17 +155,6 @@ void TriMesh::build_adjacency() {
   num_components_ = 0;
   for (int v = 0; v < nv; ++v)
     if (find(v) == v) ++num_components_;
-}
-
-std::vector<int> TriMesh::outgoing_halfedges(int v) const {
-  std::vector<int> result;
-  result.reserve(valence_[v]);
-  for (int h = outgoing_[v];;) {
-    result.push_back(h);
-    h = rotate_ccw(h);
-    if (h < 0 || h == outgoing_[v]) break;
-  }
-  return result;
 }
 
 std::vector<int> TriMesh::one_ring(int v) const {

@@ -12,6 +12,23 @@ namespace ssq::mesh {
 using Vertices = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Faces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
+// The outgoing half-edges of one vertex: a view into its mesh, valid while
+// the mesh lives and keeps its faces.
+class HalfedgeFan {
+ public:
+  HalfedgeFan(const int* first, const int* last) : first_(first), last_(last) {}
+  const int* begin() const { return first_; }
+  const int* end() const { return last_; }
+  std::size_t size() const { return static_cast<std::size_t>(last_ - first_); }
+  bool empty() const { return first_ == last_; }
+  int operator[](std::size_t i) const { return first_[i]; }
+  int back() const { return last_[-1]; }
+
+ private:
+  const int* first_;
+  const int* last_;
+};
+
 class TriMesh {
  public:
   TriMesh() = default;
@@ -56,7 +73,9 @@ class TriMesh {
   int rotate_ccw(int h) const { return twin_[prev(h)]; }
   bool is_boundary_vertex(int v) const { return is_boundary_vertex_[v]; }
   // Outgoing half-edges of v in counter-clockwise order.
-  std::vector<int> outgoing_halfedges(int v) const;
+  HalfedgeFan outgoing_halfedges(int v) const {
+    return {fan_halfedges_.data() + fan_offset_[v], fan_halfedges_.data() + fan_offset_[v + 1]};
+  }
   // Neighbours of v in counter-clockwise order (the one-ring).
   std::vector<int> one_ring(int v) const;
   // The half-edge from → to, -1 when they are not adjacent.
@@ -87,6 +106,7 @@ class TriMesh {
   std::vector<int> outgoing_;
   std::vector<int> valence_;
   std::vector<double> corner_angle_;  // per half-edge
+  std::vector<int> fan_offset_, fan_halfedges_;  // vertex v's fan: fan_halfedges_[fan_offset_[v] .. fan_offset_[v+1])
   std::vector<char> is_boundary_vertex_;
   std::vector<std::vector<int>> boundary_loops_;
   int num_edges_ = 0;

@@ -18,7 +18,7 @@ DiscreteGradient::DiscreteGradient(const mesh::TriMesh& mesh, const std::vector<
 void DiscreteGradient::match_lower_star(int v) {
   const mesh::TriMesh& m = *mesh_;
   const std::vector<double>& f = *f_;
-  const std::vector<int> hs = m.outgoing_halfedges(v);  // edge i = hs[i]; triangle i = face(hs[i]) spans edges i, i+1
+  const mesh::HalfedgeFan hs = m.outgoing_halfedges(v);  // edge i = hs[i]; triangle i = face(hs[i]) spans edges i, i+1
   const int n = static_cast<int>(hs.size());
   std::vector<char> is_lower(n);
   int lower_count = 0;

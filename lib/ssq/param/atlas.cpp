@@ -531,7 +531,7 @@ int Atlas::build_gauges() {
   uv_.assign(nv, Eigen::Vector2d::Zero());
   for (int v = 0; v < nv; ++v) {
     if (vertex_patch_[v] < 0) continue;
-    const std::vector<int> fan = mesh.outgoing_halfedges(v);
+    const mesh::HalfedgeFan fan = mesh.outgoing_halfedges(v);
     std::map<int, double> share;
     for (int h : fan) share[face_patch_[TriMesh::face(h)]] += mesh.corner_angle(h);
     int best_patch = -1;
@@ -678,7 +678,7 @@ bool Atlas::move_node(int from, int to) {
   if (vertex_patch_[from] >= 0 || vertex_patch_[to] < 0) return false;
   const int h_from_to = mesh_->halfedge(from, to);
   if (h_from_to < 0) return false;
-  const std::vector<int> fan = mesh_->outgoing_halfedges(from);
+  const mesh::HalfedgeFan fan = mesh_->outgoing_halfedges(from);
   int node = -1;
   for (int h : fan) {
     if (node >= 0 && corner_node_[h] != node) return false;  // several nodes share this vertex

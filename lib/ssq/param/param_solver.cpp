@@ -35,7 +35,7 @@ EdgeWeights harmonic_weights(const mesh::TriMesh& mesh) {
   EdgeWeights out;
   out.weight.assign(mesh.num_halfedges(), 0.0);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const std::vector<int> fan = mesh.outgoing_halfedges(v);
+    const mesh::HalfedgeFan fan = mesh.outgoing_halfedges(v);
     bool positive = true;
     for (int h : fan) {
       const double w = 0.5 * (cot_at(mesh, h) + cot_at(mesh, mesh.twin(h)));

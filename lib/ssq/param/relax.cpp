@@ -94,7 +94,7 @@ constexpr int kUndoneLimit = 3;
 // average of its neighbours' images is measured (and mapped back by |·|^(k/4)).
 double node_offset(const Atlas& atlas, const EdgeWeights& weights, int n, int valence) {
   const TriMesh& mesh = atlas.mesh();
-  const std::vector<int> fan = mesh.outgoing_halfedges(n);
+  const mesh::HalfedgeFan fan = mesh.outgoing_halfedges(n);
   const double power = 4.0 / std::max(valence, 1);
   std::complex<double> sum = 0;
   double phi = 0;
