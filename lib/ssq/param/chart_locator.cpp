@@ -57,8 +57,13 @@ ChartLocator::ChartLocator(const mesh::TriMesh& mesh, const FaceCharts& charts, 
   tried_.assign(mesh.num_faces(), {});
   for (int f = 0; f < mesh.num_faces(); ++f) faces_of_patch_[charts.face_patch[f]].push_back(f);
   resolution_.assign(num_patches, 1);
+  // Every patch's growth crosses the edges near it, most edges for several
+  // patches: each edge's transition is found once.
+  across_.resize(mesh.num_halfedges());
+  for (int h = 0; h < mesh.num_halfedges(); ++h) across_[h] = face_transition(mesh, charts, h);
   for (int p = 0; p < num_patches; ++p) build(p, sides);
   tried_ = {};
+  across_ = {};
 }
 
 void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
@@ -108,17 +113,19 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     if (depth == kMaxDepth) continue;  // further out a covering triangle is an overlap, never the answer
     for (int k = 0; k < 3; ++k) {
       const int h = 3 * f + k;
-      offer(mesh::TriMesh::face(mesh.twin(h)), X * face_transition(mesh, *charts_, h), depth + 1);
+      offer(mesh::TriMesh::face(mesh.twin(h)), X * across_[h], depth + 1);
     }
   }
   for (int f : touched) tried_[f].clear();
   // Bucket grid over the chart region.
   const int n = std::clamp(static_cast<int>(std::sqrt(entries_[patch].size() / 2.0)), 1, 512);
   resolution_[patch] = n;
-  auto& grid = buckets_[patch];
-  grid.assign(static_cast<std::size_t>(n) * n, {});
+  // Cells in compressed rows: counted, then filled in entry order.
+  Buckets& grid = buckets_[patch];
+  grid.start.assign(static_cast<std::size_t>(n) * n + 1, 0);
   const double lo = -kMargin, span = 1 + 2 * kMargin;
   auto cell = [&](double x) { return std::clamp(static_cast<int>((x - lo) / span * n), 0, n - 1); };
+  std::vector<std::array<int, 4>> ranges(entries_[patch].size());  // s0, s1, t0, t1; s0 = -1 for a large one
   for (int i = 0; i < static_cast<int>(entries_[patch].size()); ++i) {
     const auto& q = entries_[patch][i].uv;
     const int s0 = cell(std::min({q[0].x(), q[1].x(), q[2].x()})), s1 = cell(std::max({q[0].x(), q[1].x(), q[2].x()}));
@@ -126,10 +133,21 @@ void ChartLocator::build(int patch, const std::vector<SideGluing>& sides) {
     // A triangle stretched over much of the chart (a fold) is checked for every query instead.
     if ((s1 - s0 + 1) * (t1 - t0 + 1) > 64) {
       large_[patch].push_back(i);
+      ranges[i] = {-1, -1, -1, -1};
       continue;
     }
+    ranges[i] = {s0, s1, t0, t1};
     for (int a = s0; a <= s1; ++a)
-      for (int b = t0; b <= t1; ++b) grid[static_cast<std::size_t>(b) * n + a].push_back(i);
+      for (int b = t0; b <= t1; ++b) ++grid.start[static_cast<std::size_t>(b) * n + a + 1];
+  }
+  for (std::size_t c = 1; c < grid.start.size(); ++c) grid.start[c] += grid.start[c - 1];
+  grid.entries.resize(grid.start.back());
+  std::vector<int> fill(grid.start.begin(), grid.start.end() - 1);
+  for (int i = 0; i < static_cast<int>(ranges.size()); ++i) {
+    const auto [s0, s1, t0, t1] = ranges[i];
+    if (s0 < 0) continue;
+    for (int a = s0; a <= s1; ++a)
+      for (int b = t0; b <= t1; ++b) grid.entries[fill[static_cast<std::size_t>(b) * n + a]++] = i;
   }
 }
 
@@ -146,8 +164,15 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
   // one nearest the patch in the dual graph wins, then the most interior.
   double best = -std::numeric_limits<double>::infinity();
   int best_depth = std::numeric_limits<int>::max();
-  for (const auto* list : {&buckets_[patch][static_cast<std::size_t>(b) * n + a], &large_[patch]})
-    for (int i : *list) {
+  const Buckets& grid = buckets_[patch];
+  const std::size_t here = static_cast<std::size_t>(b) * n + a;
+  const int* bucket = grid.entries.data();
+  const std::array<std::pair<const int*, const int*>, 2> lists = {
+      {{bucket + grid.start[here], bucket + grid.start[here + 1]},
+       {large_[patch].data(), large_[patch].data() + large_[patch].size()}}};
+  for (const auto& [first, last] : lists)
+    for (const int* it = first; it != last; ++it) {
+      const int i = *it;
       const Eigen::Vector3d l = barycentric(entries[i].uv, st);
       const double m = l.minCoeff();
       const int depth = m >= -1e-9 ? entries[i].depth : std::numeric_limits<int>::max();
@@ -167,8 +192,8 @@ ChartLocator::Hit ChartLocator::locate(int patch, const Eigen::Vector2d& st) con
     for (int j = std::max(0, b - r); j <= std::min(n - 1, b + r); ++j)
       for (int i = std::max(0, a - r); i <= std::min(n - 1, a + r); ++i)
         if (std::max(std::abs(i - a), std::abs(j - b)) == r) {
-          const auto& cell = buckets_[patch][static_cast<std::size_t>(j) * n + i];
-          candidates.insert(candidates.end(), cell.begin(), cell.end());
+          const std::size_t c = static_cast<std::size_t>(j) * n + i;
+          candidates.insert(candidates.end(), bucket + grid.start[c], bucket + grid.start[c + 1]);
         }
   double best_distance = std::numeric_limits<double>::infinity();
   for (int index : candidates) {

@@ -59,11 +59,16 @@ class ChartLocator {
   const mesh::TriMesh* mesh_;
   const FaceCharts* charts_;
   std::vector<std::vector<Entry>> entries_;
-  std::vector<std::vector<std::vector<int>>> buckets_;  // per patch, per grid cell: entry indices
+  // A patch's grid cells: cell c holds entries[start[c] .. start[c + 1]), in entry order.
+  struct Buckets {
+    std::vector<int> start, entries;
+  };
+  std::vector<Buckets> buckets_;  // per patch
   std::vector<int> resolution_;
   std::vector<std::vector<int>> large_;           // per patch: entries too large to bucket
   std::vector<std::vector<int>> faces_of_patch_;
   std::vector<std::vector<Transition>> tried_;  // per face, while building one patch
+  std::vector<Transition> across_;              // per half-edge h, while building: face_transition(h)
 };
 
 }  // namespace ssq::param
