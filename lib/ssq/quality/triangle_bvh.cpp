@@ -109,6 +109,12 @@ TriangleBvh::TriangleBvh(const mesh::Vertices& positions, const std::vector<Tria
   a_.swap(a);
   b_.swap(b);
   c_.swap(c);
+  box_lo_.resize(n);
+  box_hi_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    box_lo_[i] = a_[i].cwiseMin(b_[i]).cwiseMin(c_[i]);
+    box_hi_[i] = a_[i].cwiseMax(b_[i]).cwiseMax(c_[i]);
+  }
 }
 
 void TriangleBvh::build(int node, int begin, int end, std::vector<Eigen::Vector3d>& centroids) {
@@ -161,6 +167,8 @@ ClosestPoint TriangleBvh::closest_point(const Eigen::Vector3d& p) const {
     const Node& node = nodes_[entry.node];
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
+        // Only a strictly nearer triangle replaces the best, so this skips no possible winner.
+        if (squared_distance_to_box(p, box_lo_[i], box_hi_[i]) >= best.squared_distance) continue;
         ClosestPoint candidate = closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
         if (candidate.squared_distance < best.squared_distance) {
           candidate.triangle = order_[i];

@@ -51,6 +51,9 @@ class TriangleBvh {
   std::vector<int> order_;  // triangle ids in leaf order
   // Corner positions in leaf order, so that a leaf's triangles are contiguous in memory.
   std::vector<Eigen::Vector3d> a_, b_, c_;
+  // Each triangle's bounding box, in leaf order: a leaf's triangles that
+  // cannot be nearer than the best so far are skipped without the exact test.
+  std::vector<Eigen::Vector3d> box_lo_, box_hi_;
 };
 
 }  // namespace ssq::quality

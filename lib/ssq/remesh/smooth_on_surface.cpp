@@ -283,12 +283,21 @@ class QuadsOnSurface {
   Closeness input_closeness(int v) const {
     Closeness c;
     const std::vector<int>& faces = incident_[v];
+    // Each quad split once for all the points, with its bounding box: a quad
+    // whose box is no nearer than the nearest so far cannot replace it.
+    std::vector<std::vector<quality::Triangle>> pieces(faces.size());
+    std::vector<Eigen::AlignedBox3d> boxes(faces.size());
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      pieces[i] = quality::split_face(quads_.V, quads_.faces[faces[i]]);
+      for (int w : quads_.faces[faces[i]]) boxes[i].extend(position(w));
+    }
     for (int f : faces)
       for (const Eigen::Vector3d& q : assigned_[f]) {
         double nearest = std::numeric_limits<double>::infinity();
         int which = 0;
         for (std::size_t i = 0; i < faces.size(); ++i) {
-          const double d = distance_to_quad(q, faces[i]);
+          if (std::sqrt(boxes[i].squaredExteriorDistance(q)) >= nearest) continue;
+          const double d = distance_to_triangles(q, pieces[i]);
           if (d < nearest) nearest = d, which = static_cast<int>(i);
         }
         c.input.push_back(nearest);
@@ -436,15 +445,21 @@ class QuadsOnSurface {
     double chord = 0;
     for (std::size_t k = 0; k < face.size(); ++k)
       chord = std::max(chord, distance_to_surface(0.5 * (position(face[k]) + position(face[(k + 1) % face.size()]))));
-    for (const auto& t : quality::split_face(quads_.V, face)) {
+    const std::vector<quality::Triangle> pieces = quality::split_face(quads_.V, face);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const auto& t = pieces[i];
       chord = std::max(chord, distance_to_surface((position(t[0]) + position(t[1]) + position(t[2])) / 3.0));
-      chord = std::max(chord, distance_to_surface(0.5 * (position(t[0]) + position(t[2]))));
+      // The split diagonals; the last piece's t0–t2 is a side of the face, measured above.
+      if (i + 1 < pieces.size()) chord = std::max(chord, distance_to_surface(0.5 * (position(t[0]) + position(t[2]))));
     }
     return chord;
   }
   double distance_to_quad(const Eigen::Vector3d& q, int f) const {
+    return distance_to_triangles(q, quality::split_face(quads_.V, quads_.faces[f]));
+  }
+  double distance_to_triangles(const Eigen::Vector3d& q, const std::vector<quality::Triangle>& triangles) const {
     double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& t : quality::split_face(quads_.V, quads_.faces[f]))
+    for (const auto& t : triangles)
       nearest = std::min(nearest,
                          quality::closest_point_on_triangle(q, position(t[0]), position(t[1]), position(t[2])).squared_distance);
     return std::sqrt(nearest);
