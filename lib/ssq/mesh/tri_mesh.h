@@ -22,7 +22,6 @@ class HalfedgeFan {
   std::size_t size() const { return static_cast<std::size_t>(last_ - first_); }
   bool empty() const { return first_ == last_; }
   int operator[](std::size_t i) const { return first_[i]; }
-  int back() const { return last_[-1]; }
 
  private:
   const int* first_;
@@ -80,7 +79,7 @@ class TriMesh {
   std::vector<int> one_ring(int v) const;
   // The half-edge from → to, -1 when they are not adjacent.
   int halfedge(int from, int to) const;
-  // Interior angle of face(h) at tail(h), in radians (computed with the positions:
+  // Interior angle of face(h) at tail(h), in radians (stored whenever the positions are set:
   // the Morse-Smale tracing asks for every corner of the mesh at each build).
   double corner_angle(int h) const { return corner_angle_[h]; }
   int valence(int v) const { return valence_[v]; }
