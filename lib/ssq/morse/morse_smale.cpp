@@ -259,7 +259,7 @@ struct Tracer {
   std::vector<std::vector<int>> arc_faces;           // the triangle strip of each ascending arc
   std::vector<char> node_vertex;                     // vertices hosting a node
   std::vector<int> max_vertex_of_face;               // vertex of the maximum at a max triangle
-  std::vector<std::array<int, 4>> patch_darts_;      // of the last build: the darts round each patch
+  std::vector<std::array<int, 4>> patch_darts;       // of the last build: the darts round each patch
 
   explicit Tracer(const DiscreteGradient& gradient) : g(gradient), mesh(gradient.mesh()), f(gradient.values()) {}
 
@@ -387,7 +387,7 @@ struct Tracer {
       }
       return 2 * (4 * (a / 4) + (a % 4 + 3) % 4);
     };
-    std::vector<std::array<int, 4>> patch_darts;
+    patch_darts.clear();
     for (int d0 = 0; d0 < 8 * ns; d0 += 2) {
       if (used[d0]) continue;
       std::array<int, 4> darts{};
@@ -414,16 +414,7 @@ struct Tracer {
       c.patches.push_back(p);
       patch_darts.push_back(darts);
     }
-    patch_darts_ = std::move(patch_darts);
     return c;
-  }
-
-  // Patch of every vertex of the complex build() returned. Kept apart because
-  // anti-cancellation rebuilds the complex several times and needs only its
-  // arcs and patches: only the complex kept gets its vertices.
-  void assign_vertices(Complex& c) const {
-    if (c.patches.empty()) c.vertex_patch.assign(mesh.num_vertices(), -1);  // no saddle: no patch to own them
-    else assign_vertices(c, patch_darts_);
   }
 
   // Breadth first from the ends of edge a-b to the nearest vertex that hosts no extremum.
@@ -605,7 +596,13 @@ struct Tracer {
   // corners are joined across edges not on descending separatrices and along
   // edges not crossed by ascending ones; each region is then named by the
   // corners beside its saddles.
-  void assign_vertices(Complex& c, const std::vector<std::array<int, 4>>& patch_darts) const {
+  // Apart from build() because anti-cancellation rebuilds the complex several
+  // times and needs only its arcs and patches: only the complex kept gets its vertices.
+  void assign_vertices(Complex& c) const {
+    if (c.patches.empty()) {  // no saddle: no patch to own the vertices
+      c.vertex_patch.assign(mesh.num_vertices(), -1);
+      return;
+    }
     const int nh = mesh.num_halfedges();
     std::vector<int> parent(nh);
     std::iota(parent.begin(), parent.end(), 0);
