@@ -1,5 +1,6 @@
 // ssq-render: pictures of a mesh and its layers (eigenfunction, complex,
 // parameterization, wireframe), and the spectrum plot of Fig. 4.
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -31,7 +32,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 int main(int argc, char** argv) {
   std::string mesh_path, output = "-", scalar_path, complex_path, param_path, spectrum_path, counts_path;
-  std::string size = "1024x1024", view, range, background = "white", format, mesh_format = "auto";
+  std::string size = "1024x1024", view, focus, range, background = "white", format, mesh_format = "auto";
   int vector = -1, isolines = 0, views = 1, antialias = 2, checker = 8;
   double line_width = 0;
   bool wire = false, flat = false, unlit = false, mass_adjusted = false;
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   app->add_option("--size", size, "Picture size WxH in pixels")->capture_default_str();
   app->add_option("--view", view, "Viewer direction AZ,EL in degrees (azimuth about +y from +z, elevation) "
                                   "[default: 30,20]");
+  app->add_option("--focus", focus, "Close-up X,Y,Z,R: only the faces with a vertex within R of the point (X,Y,Z), "
+                                    "framed on that ball");
   app->add_option("--views", views, "1, or 4 for a 2x2 contact sheet from four tetrahedral directions")
       ->check(CLI::IsMember({1, 4}))
       ->capture_default_str();
@@ -114,6 +117,15 @@ int main(int argc, char** argv) {
     } else if (!view.empty()) {
       auto [az, el] = parse_pair(view, ',', "--view");
       options.views = {{az, el}};
+    }
+
+    if (!focus.empty()) {
+      double x, y, z, r;
+      char rest;
+      if (std::sscanf(focus.c_str(), "%lf,%lf,%lf,%lf%c", &x, &y, &z, &r, &rest) != 4 || !(r > 0) ||
+          !std::isfinite(x + y + z + r))
+        throw UsageError("--focus '" + focus + "' is not of the form X,Y,Z,R with a radius R > 0");
+      options.focus = render::Focus{{x, y, z}, r};
     }
 
     const mesh::PolygonSoup soup = io::read_polygon_soup(mesh_path, io::parse_mesh_format(mesh_format));

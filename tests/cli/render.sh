@@ -94,6 +94,10 @@ f 5 6 8 7
 OBJ
 ssq-render cube.obj --wire --size 200x200 -o cube.png
 is_png cube.png
+# A close-up of one corner: a different picture of the same mesh.
+ssq-render cube.obj --wire --size 200x200 --focus 1,1,1,0.5 -o corner.png
+is_png corner.png
+! cmp -s cube.png corner.png || fail "--focus changed nothing"
 
 # The spectrum plot, alone and with critical-point counts.
 ssq-render --spectrum E.json -o spectrum.svg
@@ -138,6 +142,9 @@ refuse 2 sphere.obj --views 3
 refuse 2 sphere.obj --view 30
 refuse 2 sphere.obj --background mauve
 refuse 2 sphere.obj --views 4 --view 10,10
+refuse 2 sphere.obj --focus 0,0,0
+refuse 2 sphere.obj --focus 0,0,0,-1
+refuse 2 sphere.obj --focus 5,5,5,0.1
 refuse 2 --spectrum E.json sphere.obj
 refuse 2 sphere.obj --format svg
 echo 'index,eigenvalue' > empty.csv

@@ -121,6 +121,17 @@ int nearest_patch(const std::vector<int>& vertex_patch, const std::array<int, 3>
   return best;
 }
 
+// Per vertex of V: whether it lies in the focus (every vertex without one).
+std::vector<char> vertices_in_focus(const RenderMesh& mesh, const std::optional<Focus>& focus) {
+  std::vector<char> in(static_cast<std::size_t>(mesh.V.rows()), 1);
+  if (!focus) return in;
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
+    in[v] = (mesh.V.row(v).transpose() - focus->center).norm() <= focus->radius;
+  if (std::find(in.begin(), in.end(), 1) == in.end())
+    throw UsageError("no vertex of the mesh lies within the focus radius");
+  return in;
+}
+
 // Renders one view in horizontal bands of the supersampled picture, so that the
 // sample buffers stay small (cache-resident, no page faults for 16 M samples):
 // each band rasterizes every triangle clipped to it, shades, draws lines and is
@@ -138,6 +149,7 @@ class TileRenderer {
         width_(width),
         height_(height),
         line_px_(line_px),
+        in_focus_(vertices_in_focus(mesh, options.focus)),
         depth_(0, 0) {}
 
   Image run() {
@@ -163,12 +175,14 @@ class TileRenderer {
     band_triangles_.assign(num_bands, {});
     for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
       const auto& tri = mesh_.triangles[t];
-      bin(band_triangles_, t, {tri[0], tri[1], tri[2]}, 1);
+      if (in_focus_[tri[0]] || in_focus_[tri[1]] || in_focus_[tri[2]]) bin(band_triangles_, t, {tri[0], tri[1], tri[2]}, 1);
     }
     band_edges_.assign(layers_.wire ? num_bands : 0, {});
     if (layers_.wire)
-      for (int e = 0; e < static_cast<int>(mesh_.edges.size()); ++e)
-        bin(band_edges_, e, {mesh_.edges[e][0], mesh_.edges[e][1]}, wire_width() + 2);
+      for (int e = 0; e < static_cast<int>(mesh_.edges.size()); ++e) {
+        const auto& edge = mesh_.edges[e];
+        if (in_focus_[edge[0]] || in_focus_[edge[1]]) bin(band_edges_, e, {edge[0], edge[1]}, wire_width() + 2);
+      }
     band_.resize(screen_.size());
     for (int y0 = 0, band = 0; y0 < height_; y0 += kBandRows, ++band) {
       band_index_ = band;
@@ -305,10 +319,17 @@ class TileRenderer {
     if (layers_.complex) {
       LineStyle arc{kArc, line_px_ * ss_, depth_offset_};
       for (const auto& path : layers_.complex->arc_paths) {
+        // Each run of segments with an end in focus.
         ScreenPoints points;
-        points.reserve(path.size());
-        for (int v : path) points.push_back(P[v]);
-        draw_polyline(image_, &depth_, points, arc);
+        for (std::size_t i = 0; i < path.size(); ++i) {
+          const bool segment_before = i > 0 && (in_focus_[path[i - 1]] || in_focus_[path[i]]);
+          const bool segment_after = i + 1 < path.size() && (in_focus_[path[i]] || in_focus_[path[i + 1]]);
+          if (segment_before || segment_after) points.push_back(P[path[i]]);
+          if (!segment_after && !points.empty()) {
+            draw_polyline(image_, &depth_, points, arc);
+            points.clear();
+          }
+        }
       }
     }
   }
@@ -319,7 +340,8 @@ class TileRenderer {
     for (std::size_t i = 0; i < visible.size(); ++i) {
       const Eigen::Vector3d& p = band_[layers_.complex->nodes[i].vertex];
       int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-      if (x >= 0 && y >= 0 && x < depth_.width() && y < depth_.height()) visible[i] = !hidden(p);
+      if (x >= 0 && y >= 0 && x < depth_.width() && y < depth_.height())
+        visible[i] = in_focus_[layers_.complex->nodes[i].vertex] && !hidden(p);
     }
   }
 
@@ -340,6 +362,7 @@ class TileRenderer {
   int ss_;
   int width_, height_;  // of the tile, in output pixels
   double line_px_;
+  std::vector<char> in_focus_;  // per vertex
   ScreenPoints screen_;  // vertices in tile samples
   ScreenPoints band_;    // the same, relative to the current band
   int band_index_ = 0;
@@ -432,6 +455,16 @@ Tile view_tile(const RenderMesh& mesh, const RenderOptions& options, int view) {
   tile.x0 = (view % columns) * tile.width;
   tile.y0 = (view / columns) * tile.height;
   tile.camera = Camera::fit(mesh.V, options.views[view], tile.width, tile.height);
+  if (options.focus) {
+    // The focus ball's square across the view.
+    const Camera& whole = tile.camera;
+    const double r = options.focus->radius;
+    Camera::Points square(4, 3);
+    for (int k = 0; k < 4; ++k)
+      square.row(k) =
+          (options.focus->center + r * ((k & 1 ? 1 : -1) * whole.right() + (k & 2 ? 1 : -1) * whole.up())).transpose();
+    tile.camera = Camera::fit(square, options.views[view], tile.width, tile.height);
+  }
   return tile;
 }
 

@@ -4,6 +4,7 @@
 // discs, supersampled and box-filtered. Deterministic: no threads, no clocks.
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ struct Layers {
   bool wire = false;
 };
 
+// A close-up: only the faces with a vertex within `radius` of `center` (and
+// the lines and nodes there) are drawn, each view framed on the ball.
+struct Focus {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0;
+};
+
 struct RenderOptions {
   int width = 1024, height = 1024;     // of the whole picture
   std::vector<ViewDirection> views{ViewDirection{}};  // several: tiles of a contact sheet
@@ -53,6 +61,7 @@ struct RenderOptions {
   bool smooth_shading = true;          // per-pixel interpolated vertex normals, else face normals
   double line_width = 0;               // arcs, in pixels; 0 picks one from the picture size
   int checker = 8;                     // parameterization checker cells per unit of s and t
+  std::optional<Focus> focus;          // none: the whole mesh
 };
 
 // The four directions of a contact sheet: from the corners of a tetrahedron,
@@ -67,7 +76,7 @@ struct Tile {
 Tile view_tile(const RenderMesh& mesh, const RenderOptions& options, int view);
 
 // \pre options.width, height ≥ 1, supersample in [1, 4], layer arrays sized to mesh.V.
-// \throw UsageError for option values outside those ranges.
+// \throw UsageError for option values outside those ranges or a focus with no vertex in it.
 Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options);
 
 }  // namespace ssq::render

@@ -160,3 +160,27 @@ TEST_CASE("meshes that cannot be drawn are refused", "[render]") {
   CHECK(m.render_vertex[8] == 7);
   CHECK(render::per_render_vertex(m, {9, 1, 2, 3, 4, 5, 6, 7, 8})[0] == 1);
 }
+
+TEST_CASE("a focus draws only the faces near its centre, framed on its ball", "[render]") {
+  const render::RenderMesh cube = render::make_render_mesh(test::cube_soup(), "cube");
+  render::RenderOptions options = coverage_options({0, 0}, 240);
+  options.supersample = 1;
+  // Seen from +z: the front face's corners are √2 from its centre, the back
+  // face's √6; the ball of radius 1.5 frames 3 units across.
+  options.focus = render::Focus{{0, 0, 1}, 1.5};
+  const render::Image image = render::render(cube, {}, options);
+  const double ppu = render::view_tile(cube, options, 0).camera.pixels_per_unit();
+  CHECK(ppu == Approx(240 * (1 - 2 * 0.04) / 3.0).epsilon(1e-9));
+  CHECK(test::covered_pixels(image) == Approx(4 * ppu * ppu).epsilon(0.01));
+  const render::Color outside = image.color(120, 120);
+  CHECK(std::abs(outside.r - outside.b) < 0.05f);  // the front face, from outside
+  // With the focus on the back face, the front face (no corner within 1.5) is
+  // not drawn: from +z the cube is seen from inside, the back face's inner side tinted.
+  options.focus = render::Focus{{0, 0, -1}, 1.5};
+  const render::Color inside = render::render(cube, {}, options).color(120, 120);
+  CHECK(inside.r > inside.g + 0.1f);
+  CHECK(inside.g > inside.b + 0.1f);
+  // A focus holding no vertex has nothing to show.
+  options.focus = render::Focus{{0, 0, 0}, 0.5};
+  CHECK_THROWS_AS(render::render(cube, {}, options), UsageError);
+}
