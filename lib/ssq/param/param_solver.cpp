@@ -59,21 +59,26 @@ EdgeWeights harmonic_weights(const mesh::TriMesh& mesh) {
   return out;
 }
 
-// 64-bit UMFPACK: the LU factors of a million-vertex mesh exceed 32-bit indexing.
-struct ParamSolver::State {
-  std::vector<SuiteSparse_long> Ap, Ai;
-  void* symbolic = nullptr;
-  ~State() {
-    if (symbolic) umfpack_zl_free_symbolic(&symbolic);
-  }
-};
-
 namespace {
 
 // UMFPACK's dense kernels call the system BLAS, which need not be safe to
 // call from several threads at once (OpenBLAS built without threads is
-// not): parameterizations relaxed in parallel (ssq-select) factor one at a time.
+// not): parameterizations relaxed in parallel (ssq-select) factor one at a
+// time. The mutex also guards the symbolic analysis below.
 std::mutex g_umfpack;
+
+// The symbolic analysis of the last pattern factored, shared by every solver
+// of the process: every complex on a mesh has the mesh's pattern, and
+// ssq-select relaxes dozens of them. 64-bit UMFPACK: the LU factors of a
+// million-vertex mesh exceed 32-bit indexing.
+struct SymbolicAnalysis {
+  std::vector<SuiteSparse_long> Ap, Ai;
+  void* symbolic = nullptr;
+  ~SymbolicAnalysis() {
+    if (symbolic) umfpack_zl_free_symbolic(&symbolic);
+  }
+};
+SymbolicAnalysis g_symbolic;
 
 std::string umfpack_failure(const std::string& what, SuiteSparse_long status, int unknowns) {
   std::string text = "UMFPACK " + what + " of the parameterization system (" + std::to_string(unknowns) +
@@ -85,8 +90,6 @@ std::string umfpack_failure(const std::string& what, SuiteSparse_long status, in
 
 }  // namespace
 
-ParamSolver::ParamSolver() : state_(std::make_unique<State>()) {}
-ParamSolver::~ParamSolver() = default;
 
 void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   const auto start = std::chrono::steady_clock::now();
@@ -133,11 +136,15 @@ void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   std::vector<SuiteSparse_long> Ai(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
   // Packed complex arrays (real and imaginary parts interleaved), as std::complex lays them out.
   double* Ax = reinterpret_cast<double*>(A.valuePtr());
-  State& s = *state_;
+  SymbolicAnalysis& s = g_symbolic;
   const std::lock_guard<std::mutex> lock(g_umfpack);
   reused_ = s.symbolic && s.Ap == Ap && s.Ai == Ai;
   double info[UMFPACK_INFO], control[UMFPACK_CONTROL];
   umfpack_zl_defaults(control);
+  // Nested dissection (METIS) on A + Aᵀ: on the 70k-vertex torus the LU
+  // factors have 20 % fewer nonzeros than with AMD and factor in 0.60 s
+  // instead of 0.98 s (the bunny: 0.33 → 0.22 s); on the dragon both are alike.
+  control[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS;
   if (!reused_) {
     if (s.symbolic) umfpack_zl_free_symbolic(&s.symbolic);
     s.symbolic = nullptr;

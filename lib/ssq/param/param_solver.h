@@ -2,7 +2,6 @@
 // The linear system of Eqs. 6–7 (§5.1): every regular vertex is the weighted
 // average of its neighbours, each brought into its chart by the transition
 // between their charts; node vertices are fixed at their patch corners.
-#include <memory>
 #include <vector>
 
 #include "ssq/mesh/tri_mesh.h"
@@ -24,21 +23,17 @@ EdgeWeights harmonic_weights(const mesh::TriMesh& mesh);
 // with UMFPACK (the system is not symmetric), as an n×n complex system in
 // z = s + it (the transitions' rotations are powers of i). Node vertices keep decoupled
 // identity rows, so the sparsity pattern is the mesh's for every complex on
-// it: the symbolic analysis is done once and reused by every later solve.
+// it: the symbolic analysis (a fill-reducing ordering) is done once and
+// reused by every later solve on the same mesh, by any solver of the process.
 class ParamSolver {
  public:
-  ParamSolver();
-  ~ParamSolver();
-  ParamSolver(const ParamSolver&) = delete;
-  ParamSolver& operator=(const ParamSolver&) = delete;
   // \throw NumericalError when the matrix is singular.
   void solve(Atlas& atlas, const EdgeWeights& weights);
+  // Whether the last solve reused the symbolic analysis of an earlier one.
   bool last_reused_pattern() const { return reused_; }
   double last_seconds() const { return seconds_; }
 
  private:
-  struct State;
-  std::unique_ptr<State> state_;
   bool reused_ = false;
   double seconds_ = 0;
 };

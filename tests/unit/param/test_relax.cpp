@@ -62,9 +62,13 @@ TEST_CASE("the solve satisfies Eq. 7 in every chart, across rotated transitions 
     }
     CHECK(rotated > 0);  // the real and complex forms differ only where charts turn
     CHECK(worst < 1e-9);
-    // The pattern is the mesh's whatever the complex: the second solve reuses the analysis.
+    // The pattern is the mesh's whatever the complex: the second solve reuses
+    // the analysis, and so does another solver's first (ssq-select's candidates).
     solver.solve(atlas, weights);
     CHECK(solver.last_reused_pattern());
+    param::ParamSolver another;
+    another.solve(atlas, weights);
+    CHECK(another.last_reused_pattern());
   }
 }
 
