@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
-  int smooth_sweeps = 10, fit_sweeps = 10, fair_sweeps = 10, threads = 0;
+  int smooth_sweeps = 10, fit_sweeps = 10, threads = 0;
+  std::optional<int> fair_sweeps;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -44,8 +45,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000));
   app->add_option("--fair", fair_sweeps,
                   "Sweeps of fairing: every vertex moved on the input surface to bring corner angles nearer 90 degrees, "
-                  "the quads no further from the input (0: off)")
-      ->capture_default_str()
+                  "the quads no further from the input (0: off) [default: 40 up to 5000 quads, then 200000/quads, "
+                  "at least 10]")
       ->check(CLI::Range(0, 1000));
   app->add_option("--threads", threads,
                   "Threads for smoothing, fitting and fairing (0: all cores); the result is the same for any count")
@@ -85,8 +86,9 @@ int main(int argc, char** argv) {
                     f.largest_before, f.largest_after, f.moves, f.sweeps);
       log::info(line);
     }
-    if (fair_sweeps > 0) {
-      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fair_sweeps, util::thread_count(threads));
+    const int fairing = fair_sweeps ? *fair_sweeps : remesh::default_fairing_sweeps(static_cast<long>(result.quads.faces.size()));
+    if (fairing > 0) {
+      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fairing, util::thread_count(threads));
       char line[160];
       std::snprintf(line, sizeof line, "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
                     f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);

@@ -694,6 +694,11 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
   return result;
 }
 
+int default_fairing_sweeps(long quads) {
+  constexpr long kVisits = 200000, kMost = 40, kLeast = 10;
+  return static_cast<int>(std::clamp(quads > 0 ? kVisits / quads : kMost, kLeast, kMost));
+}
+
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads) {
   FairingResult result;
   QuadsOnSurface on(surface, quads, threads);

@@ -94,6 +94,14 @@ struct FairingResult {
   double angle_rms_after = 0;   // ... and after
 };
 
+// Fairing sweeps when none are asked for: 40 on up to 5,000 quads, then
+// 200,000 / quads, at least 10. Fairing is a local descent and converges
+// slowly (on the bunny's 19,728 quads the angle σ is 5.80° after 10 sweeps,
+// 4.87° after 40), and its sweeps cost about the same from first to last, so
+// small meshes get closer to convergence for the work 10 sweeps of 20,000
+// quads take (spot: 1,872 quads, σ 7.42° → 6.71°, 0.6 → 1.5 s).
+int default_fairing_sweeps(long quads);
+
 // \pre as smooth_on_surface. Deterministic, whatever `threads`.
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads = 1);
 

@@ -186,6 +186,25 @@ TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the qua
   }
 }
 
+TEST_CASE("more fairing sweeps by default on small meshes, never fewer than 10, and they lower the energy further",
+          "[remesh]") {
+  CHECK(remesh::default_fairing_sweeps(500) == 40);
+  CHECK(remesh::default_fairing_sweeps(5000) == 40);
+  CHECK(remesh::default_fairing_sweeps(10000) == 20);
+  CHECK(remesh::default_fairing_sweeps(20000) == 10);
+  CHECK(remesh::default_fairing_sweeps(1000000) == 10);
+  for (long q = 1000; q < 50000; q += 1000)
+    CHECK(remesh::default_fairing_sweeps(q + 1000) <= remesh::default_fairing_sweeps(q));
+  // The sweeps past 10 still lower the angle energy on a mesh that has not converged by then.
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  mesh::PolygonSoup ten = jittered_cube_sphere(sphere, 10), forty = ten;
+  const remesh::FairingResult a = remesh::fair_on_surface(sphere, ten, 10);
+  const remesh::FairingResult b = remesh::fair_on_surface(sphere, forty, remesh::default_fairing_sweeps(600));
+  REQUIRE(a.sweeps == 10);
+  CHECK(b.sweeps > 10);
+  CHECK(b.angle_rms_after < a.angle_rms_after);
+}
+
 TEST_CASE("fairing is deterministic whatever the thread count and stops when no move lowers the angle energy",
           "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(4);
