@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
                     f.largest_before, f.largest_after, f.moves, f.sweeps);
       log::info(line);
     }
-    const int fairing = fair_sweeps ? *fair_sweeps : remesh::default_fairing_sweeps(static_cast<long>(result.quads.faces.size()));
+    const int fairing =
+        fair_sweeps ? *fair_sweeps : remesh::default_fairing_sweeps(static_cast<long>(result.quads.faces.size()));
     if (fairing > 0) {
       const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fairing, util::thread_count(threads));
       char line[160];

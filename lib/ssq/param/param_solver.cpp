@@ -90,7 +90,6 @@ std::string umfpack_failure(const std::string& what, SuiteSparse_long status, in
 
 }  // namespace
 
-
 void ParamSolver::solve(Atlas& atlas, const EdgeWeights& weights) {
   const auto start = std::chrono::steady_clock::now();
   const TriMesh& mesh = atlas.mesh();

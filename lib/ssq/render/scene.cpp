@@ -175,7 +175,8 @@ class TileRenderer {
     band_triangles_.assign(num_bands, {});
     for (int t = 0; t < static_cast<int>(mesh_.triangles.size()); ++t) {
       const auto& tri = mesh_.triangles[t];
-      if (in_focus_[tri[0]] || in_focus_[tri[1]] || in_focus_[tri[2]]) bin(band_triangles_, t, {tri[0], tri[1], tri[2]}, 1);
+      if (in_focus_[tri[0]] || in_focus_[tri[1]] || in_focus_[tri[2]])
+        bin(band_triangles_, t, {tri[0], tri[1], tri[2]}, 1);
     }
     band_edges_.assign(layers_.wire ? num_bands : 0, {});
     if (layers_.wire)
