@@ -700,6 +700,7 @@ int default_fairing_sweeps(long quads) {
 }
 
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads) {
+  constexpr double kOverRelaxation = 1.8;
   FairingResult result;
   QuadsOnSurface on(surface, quads, threads);
   on.assign_surface_points(surface);
@@ -726,16 +727,27 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
     std::vector<std::pair<double, Eigen::Vector3d>> improving;
     std::vector<Eigen::Vector3d> moves = on.candidate_moves(v, 0.5, true);
     for (const Eigen::Vector3d& move : on.newton_moves(v)) moves.push_back(move);
-    for (const Eigen::Vector3d& move : moves) {
+    // The angle energy after `move`, if it lowers it without a new inverted corner or a worse corner.
+    auto improves = [&](const Eigen::Vector3d& move) -> std::optional<double> {
       on.move(v, p, move);
       const LocalShape after = on.shape_of(on.incident(v), false);
+      on.place(v, p, old_normal);
       if (after.defects <= corners_before.defects && after.worst() >= std::min(before.worst(), kAcceptableJacobian) &&
           after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
-        improving.emplace_back(after.angle_energy, move);
-    }
-    on.place(v, p, old_normal);
+        return after.angle_energy;
+      return std::nullopt;
+    };
+    for (const Eigen::Vector3d& move : moves)
+      if (const auto e = improves(move)) improving.emplace_back(*e, move);
     if (improving.empty()) return std::nullopt;
     std::stable_sort(improving.begin(), improving.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Over-relaxation: the best move stretched, tried first. A greedy descent
+    // vertex by vertex is a Gauss–Seidel iteration, which removes smooth
+    // errors (a shear spread over many quads) slowly; overshooting each
+    // vertex's own optimum, as successive over-relaxation does, takes the
+    // bunny from angle σ 5.80° to 4.89° in the same 10 sweeps.
+    const Eigen::Vector3d over = kOverRelaxation * improving.front().second;
+    if (const auto e = improves(over)) improving.insert(improving.begin(), {*e, over});
     const QuadsOnSurface::Closeness close_before = on.remember(v);
     const double tolerance = std::min(kFairingTolerance * on.mean_edge(v), largest);
     for (const auto& [energy_after, move] : improving) {

@@ -79,8 +79,9 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
 // is already at its neighbours' mean), in block order; later sweeps revisit
 // only the vertices around a moved one. Of the moves that lower the energy
 // around a vertex by more than 10⁻⁵ rad² per corner without a new defect or a
-// corner worse than min(before, scaled Jacobian 0.5), the lowest is made that keeps
-// the quads close to the input both ways: no quad's edge midpoints, split
+// corner worse than min(before, scaled Jacobian 0.5) — and, tried first, the
+// lowest of them stretched 1.8 times (over-relaxation), if it also does — the
+// lowest is made that keeps the quads close to the input both ways: no quad's edge midpoints, split
 // diagonal midpoint or triangle centroids (split as ssq-quality splits them)
 // further from the surface, and no input vertex or face centroid (each
 // answering to its nearest quad) further from the quads, than before or
