@@ -139,8 +139,8 @@ std::vector<char> vertices_in_focus(const RenderMesh& mesh, const std::optional<
 // the band holding each node's centre has decided whether it is visible.
 class TileRenderer {
  public:
-  TileRenderer(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options, const Camera& camera,
-               int width, int height, double line_px)
+  TileRenderer(const RenderMesh& mesh, const Layers& layers, const RenderOptions& options,
+               const std::vector<char>& in_focus, const Camera& camera, int width, int height, double line_px)
       : mesh_(mesh),
         layers_(layers),
         options_(options),
@@ -149,7 +149,7 @@ class TileRenderer {
         width_(width),
         height_(height),
         line_px_(line_px),
-        in_focus_(vertices_in_focus(mesh, options.focus)),
+        in_focus_(in_focus),
         depth_(0, 0) {}
 
   Image run() {
@@ -363,7 +363,7 @@ class TileRenderer {
   int ss_;
   int width_, height_;  // of the tile, in output pixels
   double line_px_;
-  std::vector<char> in_focus_;  // per vertex
+  const std::vector<char>& in_focus_;  // per vertex
   ScreenPoints screen_;  // vertices in tile samples
   ScreenPoints band_;    // the same, relative to the current band
   int band_index_ = 0;
@@ -487,13 +487,15 @@ Image render(const RenderMesh& mesh, const Layers& layers, const RenderOptions& 
                        " faces, but the mesh has " + std::to_string(mesh.triangles.size()) + " triangles");
   }
 
+  const std::vector<char> in_focus = vertices_in_focus(mesh, options.focus);  // the same for every view
+
   Image picture;
   for (int view = 0; view < static_cast<int>(options.views.size()); ++view) {
     Tile tile = view_tile(mesh, options, view);
     if (tile.width < 1 || tile.height < 1) throw UsageError("the picture is too small for its views");
     double line_px = options.line_width > 0 ? options.line_width
                                             : std::max(2.0, std::min(tile.width, tile.height) / 250.0);
-    TileRenderer renderer(mesh, layers, options, tile.camera, tile.width, tile.height, line_px);
+    TileRenderer renderer(mesh, layers, options, in_focus, tile.camera, tile.width, tile.height, line_px);
     Image tile_image = renderer.run();
     if (tile.width == options.width && tile.height == options.height) return tile_image;  // one view
     if (view == 0) picture = Image(options.width, options.height, options.background);
