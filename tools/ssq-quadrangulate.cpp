@@ -1,5 +1,7 @@
 // ssq-quadrangulate: the whole pipeline, each stage as its own executable.
+#include <map>
 #include <optional>
+#include <string>
 
 #include "cli.h"
 #include "ssq/pipeline/process.h"
@@ -24,6 +26,15 @@ int main(int argc, char** argv) {
                   "Preferred d × d quads per patch: the face target divided by d² gives the patch count")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
+  const std::map<std::string, pipeline::Bisection> bisections = {{"auto", pipeline::Bisection::Automatic},
+                                                                 {"always", pipeline::Bisection::Always},
+                                                                 {"never", pipeline::Bisection::Never}};
+  std::string bisection = "auto";
+  app->add_option("--bisect", bisection,
+                  "Split the input's edges longer than two target quads first (ssq-bisect): auto (when such "
+                  "triangles cover a quarter of the surface, as on CAD tessellations), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
   app->add_flag("--require-valid", options.require_valid,
                "Exit 1 and write nothing unless some candidate gives a valid quad mesh (see ssq-quality)");
   app->add_option("--coarse-vertices", options.coarse_vertices, "Size of the band-search approximation (§3.2)")
@@ -40,6 +51,7 @@ int main(int argc, char** argv) {
   return cli::run(*app, argc, argv, [&] {
     options.target_faces = target_faces;
     options.target_vertices = target_vertices;
+    options.bisection = bisections.at(bisection);
     options.quiet = log::quiet();
     options.tools_folder = pipeline::executable_folder();
     log::Progress progress("quadrangulate");

@@ -20,6 +20,19 @@ for target in 600 3000; do
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
+# The ellipsoid is tessellated finer than its quads: nothing is bisected.
+! grep -q ssq-bisect work600/commands.sh || fail "the ellipsoid was bisected"
+# A torus of slivers (6 segments round the ring, edges 1.0 long where target
+# quads are 0.3): bisected first, by default, the result measured against the input.
+ssq-generate -q torus --major 6 --minor 40 -o ring.obj
+ssq-quadrangulate -q ring.obj -o ring.quads.obj --keep ringwork 2>/dev/null || fail "ssq-quadrangulate on the ring failed"
+grep -q "ssq-bisect .*ring.obj --max-edge" ringwork/commands.sh || fail "the ring was not bisected"
+[ "$(grep -c '^v ' ringwork/bisected.obj)" -gt 240 ] || fail "bisected.obj has no new vertex"
+jq -e '.valid and .input.vertices == 240 and .topology.genus == 1' ringwork/quality.json >/dev/null ||
+  fail "ring: $(jq -c '[.valid, .failures, .input.vertices]' ringwork/quality.json)"
+ssq-quadrangulate -q ring.obj -o ring.never.obj --bisect never --keep ringnever 2>/dev/null || fail "--bisect never failed"
+! grep -q ssq-bisect ringnever/commands.sh || fail "--bisect never bisected"
+expect_status 2 ssq-quadrangulate ring.obj -o x.obj --bisect sometimes
 # A target beyond the lowest 80 pairs' reach (~140 patches at d = 8): the band
 # search is repeated with more pairs, so the chosen band offers the patch count
 # the target asks for (within the driver's 15 % shortfall).

@@ -17,6 +17,7 @@
 
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
+#include "ssq/mesh/split_long_edges.h"
 #include "ssq/pipeline/process.h"
 #include "ssq/util/log.h"
 #include "ssq/util/parallel.h"
@@ -39,6 +40,12 @@ constexpr double kTargetTolerance = 0.15;
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
 constexpr int kMaxBandPairs = 501;
+// Automatic bisection: the share of the surface in triangles longer than two
+// target quads from which the input counts as tessellated coarser than the
+// output (a CAD part's slivers: 29 % of the universal joint, 81 % of the
+// wheel), not as a fine mesh with a few long triangles (a filled hole: 2 %
+// of the closed bunny), where splitting them only perturbs the spectrum.
+constexpr double kCoarseTessellation = 0.25;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
@@ -153,7 +160,9 @@ struct CandidateRun {
 };
 
 struct CandidateContext {
-  std::string input, eigs, extension;
+  std::string surface;  // the mesh the stages work on (the input, or its bisection)
+  std::string input;    // the user's mesh, which quality is measured against
+  std::string eigs, extension;
   int target_faces = 0, threads = 0;
 };
 
@@ -168,24 +177,24 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     return out.stages.back();
   };
   try {
-    const std::string& input = context.input;
+    const std::string& surface = context.surface;
     std::string complex_file = run.file("complex.json");
     if (r > 0) {
       const std::string vector = std::to_string(candidate["vector"].get<int>());
       complex_file = run.file("complex." + vector + ".json");
       run.require_success(step("complex of candidate " + std::to_string(r + 1) + " (vector " + vector + ")", "ssq-msc",
-                               {input, context.eigs, "--vector", vector, "-o", complex_file}));
+                               {surface, context.eigs, "--vector", vector, "-o", complex_file}));
       if (candidate["kind"].get<std::string>() == "dual") {
         const std::string primal = complex_file;
         complex_file = run.file("dual." + vector + ".json");
-        run.require_success(step("its quasi-dual", "ssq-dual", {input, primal, "-o", complex_file}));
+        run.require_success(step("its quasi-dual", "ssq-dual", {surface, primal, "-o", complex_file}));
       }
     }
     const std::string number = std::to_string(tag);
     Attempt attempt{run.file("param." + number + ".json"), run.file("quads." + number + context.extension),
                     run.file("quality." + number + ".json"), candidate, {}};
     const StageRun relax = step("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
-                                {input, complex_file, "--best-effort", "--max-refinements", "0", "-o", attempt.param});
+                                {surface, complex_file, "--best-effort", "--max-refinements", "0", "-o", attempt.param});
     if (relax.status == 1) return out;  // numerical trouble with this complex: try the others
     run.require_success(relax);
     const io::Json relaxed = io::read_document(attempt.param, "param");
@@ -195,14 +204,14 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     // unfaired: fairing keeps validity and that distance, so the choice is
     // the same without it, and only the chosen mesh is faired.
     const StageRun remesh = step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
-                                 {input, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
+                                 {surface, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
                                   "0", "--threads", std::to_string(context.threads), "-o", attempt.quads});
     // A parameterization that cannot be sampled (a patch relaxed away to no
     // triangle of its own): this candidate only.
     if (remesh.status == kExitDataError) return out;
     run.require_success(remesh);
     run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",
-                             {input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
+                             {context.input, attempt.quads, "--json", "-o", attempt.quality_file, "--threads",
                               std::to_string(context.threads)}));
     attempt.quality = io::read_document(attempt.quality_file, "quality");
     attempt.failed_checks = attempt.quality["failures"].size();
@@ -292,8 +301,24 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   } cleanup{folder, !options.keep_folder.empty()};
 
   Runner run(options, report, folder);
+  // A CAD tessellation's slivers, cut where they are longer than two target
+  // quads (mesh/split_long_edges.h); every later stage works on the same
+  // surface in these triangles, and the result is measured against the input.
+  std::string surface = input;
+  int surface_vertices = n;
+  const double long_edge = mesh::long_edge_length(mesh, report.target_faces);
+  const bool bisect = options.bisection == Bisection::Always
+                          ? mesh::longest_edge_length(mesh) > long_edge
+                          : options.bisection == Bisection::Automatic &&
+                                mesh::long_triangle_area_fraction(mesh, long_edge) >= kCoarseTessellation;
+  if (bisect) {
+    surface = run.file("bisected.obj");
+    run.stage("bisect edges longer than two target quads", "ssq-bisect",
+              {input, "--max-edge", to_text(long_edge), "-o", surface});
+    surface_vertices = io::load_mesh(surface).num_vertices();
+  }
   // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
-  BandSearch band = band_search(run, input, n, report.target_faces, options.preferred_density,
+  BandSearch band = band_search(run, surface, surface_vertices, report.target_faces, options.preferred_density,
                                   options.coarse_vertices, options.band_pairs, options.threads);
   // The lowest 80 pairs may not reach the patch count a large target asks for
   // (a 35k-vertex bunny at d = 8 wants ~330 patches, pair 80 gives ~110): too
@@ -309,7 +334,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     if (pairs > band.pairs) {
       const int coarse = std::max(options.coarse_vertices,
                                   static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
-      band = band_search(run, input, n, report.target_faces, options.preferred_density, coarse, pairs, options.threads);
+      band = band_search(run, surface, surface_vertices, report.target_faces, options.preferred_density, coarse, pairs, options.threads);
     }
   }
   report.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
@@ -319,9 +344,10 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   std::vector<std::string> candidates;
   if (band.multiresolution) {
     eigs = run.file("eigs.json");
-    run.stage("Laplacian", "ssq-laplace", {input, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
+    run.stage("Laplacian", "ssq-laplace", {surface, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
     run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
-              {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k", std::to_string(std::min(options.fine_pairs, n - 1)),
+              {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k",
+               std::to_string(std::min(options.fine_pairs, surface_vertices - 1)),
                "--sigma", to_text(band.table["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
   } else {
     // The band was computed on this very mesh: the candidates are the rows around the choice.
@@ -334,7 +360,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   }
 
   // §5.4: rank primal and quasi-dual complexes by distortion after one relaxation step.
-  std::vector<std::string> select_args = {input, eigs, "--target-patches", std::to_string(report.target_patches),
+  std::vector<std::string> select_args = {surface, eigs, "--target-patches", std::to_string(report.target_patches),
                                           "--winner", run.file("complex.json"), "-o", run.file("select.json"),
                                           "--threads", std::to_string(options.threads)};
   select_args.insert(select_args.end(), candidates.begin(), candidates.end());
@@ -355,7 +381,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   std::vector<std::size_t> relaxed;
   for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
     if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
-  const CandidateContext context{input, eigs, fs::path(options.output).extension().string(), report.target_faces,
+  const CandidateContext context{surface, input, eigs, fs::path(options.output).extension().string(), report.target_faces,
                                  options.threads};
   const std::size_t batch = util::thread_count(options.threads);
   std::optional<Attempt> best;
@@ -385,7 +411,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   report.choice = best->candidate;
   const std::string quads = run.file("quads" + context.extension);
   run.stage("remesh the choice, faired", "ssq-remesh",
-            {input, best->param, "--target-faces", std::to_string(report.target_faces), "--threads",
+            {surface, best->param, "--target-faces", std::to_string(report.target_faces), "--threads",
              std::to_string(options.threads), "-o", quads});
   run.stage("quality of the result", "ssq-quality",
             {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});

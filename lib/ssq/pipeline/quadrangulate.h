@@ -15,6 +15,13 @@
 
 namespace ssq::pipeline {
 
+// Whether the input's long edges are split first (mesh/split_long_edges.h).
+enum class Bisection {
+  Automatic,  // when triangles longer than two target quads cover a quarter of the surface
+  Always,     // whenever any edge is longer than two target quads
+  Never,
+};
+
 struct QuadrangulateOptions {
   std::string input;
   std::string output;
@@ -27,6 +34,7 @@ struct QuadrangulateOptions {
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
   int threads = 0;                     // for ssq-select and ssq-quality, and candidates relaxed at once; 0: all cores
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
+  Bisection bisection = Bisection::Automatic;
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
 };

@@ -1,0 +1,45 @@
+// ssq-bisect: longest-edge bisection of long triangles, the surface unchanged.
+#include <cstdio>
+
+#include "cli.h"
+#include "ssq/io/mesh_io.h"
+#include "ssq/mesh/split_long_edges.h"
+#include "ssq/util/errors.h"
+#include "ssq/util/log.h"
+
+int main(int argc, char** argv) {
+  using namespace ssq;
+  std::string mesh_path = "-", output = "-", format = "auto";
+  std::optional<double> max_edge;
+  std::optional<long> target_faces;
+  double factor = 2.0;
+
+  auto app = cli::make_app("ssq-bisect",
+                           "Splits every edge longer than a length at its midpoint, longest first: the same surface "
+                           "in better-shaped triangles");
+  app->add_option("mesh", mesh_path, "Input mesh; - for stdin")->capture_default_str();
+  app->add_option("-o,--output", output, "Refined mesh (.obj or .ply); - for stdout (OBJ)")->capture_default_str();
+  auto* length_option =
+      app->add_option("--max-edge", max_edge, "Split edges longer than this (mesh units)")->check(CLI::PositiveNumber);
+  app->add_option("--target-faces", target_faces,
+                  "Or derive the length from the quad count the mesh will be remeshed to: --factor times the "
+                  "edge of a square of area (surface area / F)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(length_option);
+  app->add_option("--factor", factor, "With --target-faces: the length in quad edges")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
+
+  return cli::run(*app, argc, argv, [&] {
+    if (!max_edge && !target_faces) throw UsageError("give the length --max-edge L or --target-faces F");
+    const mesh::TriMesh mesh = io::load_mesh(mesh_path, {}, io::parse_mesh_format(format));
+    const double length = max_edge ? *max_edge : mesh::long_edge_length(mesh, *target_faces, factor);
+    const mesh::SplitResult result = mesh::split_long_edges(mesh, length);
+    char line[200];
+    std::snprintf(line, sizeof line, "%d edges longer than %g split: %d -> %d vertices, %d -> %d faces", result.splits,
+                  length, mesh.num_vertices(), result.mesh.num_vertices(), mesh.num_faces(), result.mesh.num_faces());
+    log::info(line);
+    io::write_mesh(output, io::to_soup(result.mesh));
+  });
+}
