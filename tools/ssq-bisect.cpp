@@ -1,8 +1,9 @@
-// ssq-bisect: longest-edge bisection of long triangles, the surface unchanged.
+// ssq-bisect: longest-edge bisection of long triangles, then Delaunay flips where flat; the surface unchanged.
 #include <cstdio>
 
 #include "cli.h"
 #include "ssq/io/mesh_io.h"
+#include "ssq/mesh/flat_delaunay_flips.h"
 #include "ssq/mesh/split_long_edges.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
@@ -12,7 +13,8 @@ int main(int argc, char** argv) {
   std::string mesh_path = "-", output = "-", format = "auto";
   std::optional<double> max_edge;
   std::optional<long> target_faces;
-  double factor = 2.0;
+  double factor = 2.0, max_dihedral_degrees = 0.01;
+  bool if_coarse = false;
 
   auto app = cli::make_app("ssq-bisect",
                            "Splits every edge longer than a length at its midpoint, longest first: the same surface "
@@ -29,17 +31,37 @@ int main(int argc, char** argv) {
   app->add_option("--factor", factor, "With --target-faces: the length in quad edges")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app->add_option("--max-dihedral", max_dihedral_degrees,
+                  "Then flip edges to Delaunay where their two triangles' normals differ by at most this (degrees; "
+                  "0: exactly coplanar ones only)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  app->add_flag("--if-coarse", if_coarse,
+                "Only when triangles longer than the length cover a quarter of the surface or more (as "
+                "ssq-quadrangulate decides); otherwise write the mesh as it is");
   app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
     if (!max_edge && !target_faces) throw UsageError("give the length --max-edge L or --target-faces F");
     const mesh::TriMesh mesh = io::load_mesh(mesh_path, {}, io::parse_mesh_format(format));
     const double length = max_edge ? *max_edge : mesh::long_edge_length(mesh, *target_faces, factor);
-    const mesh::SplitResult result = mesh::split_long_edges(mesh, length);
-    char line[200];
-    std::snprintf(line, sizeof line, "%d edges longer than %g split: %d -> %d vertices, %d -> %d faces", result.splits,
-                  length, mesh.num_vertices(), result.mesh.num_vertices(), mesh.num_faces(), result.mesh.num_faces());
+    if (if_coarse && !mesh::is_coarse_tessellation(mesh, length)) {
+      char line[160];
+      std::snprintf(line, sizeof line, "triangles longer than %g cover %.1f %% of the surface, under a quarter: nothing split",
+                    length, 100 * mesh::long_triangle_area_fraction(mesh, length));
+      log::info(line);
+      io::write_mesh(output, io::to_soup(mesh));
+      return;
+    }
+    const mesh::SplitResult split = mesh::split_long_edges(mesh, length);
+    const mesh::FlipResult flipped =
+        mesh::flip_flat_edges_to_delaunay(split.mesh, max_dihedral_degrees * 3.14159265358979323846 / 180);
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "%d edges longer than %g split: %d -> %d vertices, %d -> %d faces; %d flat edges flipped to Delaunay",
+                  split.splits, length, mesh.num_vertices(), split.mesh.num_vertices(), mesh.num_faces(),
+                  split.mesh.num_faces(), flipped.flips);
     log::info(line);
-    io::write_mesh(output, io::to_soup(result.mesh));
+    io::write_mesh(output, io::to_soup(flipped.mesh));
   });
 }

@@ -110,4 +110,8 @@ double long_triangle_area_fraction(const TriMesh& mesh, double length) {
   return total > 0 ? long_area / total : 0.0;
 }
 
+bool is_coarse_tessellation(const TriMesh& mesh, double length) {
+  return long_triangle_area_fraction(mesh, length) >= kCoarseTessellation;
+}
+
 }  // namespace ssq::mesh

@@ -14,7 +14,8 @@
 // of both its triangles, and bisection across a triangle's longest edge
 // never makes an angle smaller than half the smallest one before (Rosenberg
 // and Stenger 1975). Afterwards no edge is longer than the length, and no
-// angle is below half the smallest one of the input.
+// angle is below half the smallest one of the input (flat_delaunay_flips.h
+// then raises the small angles where the surface is flat).
 #include "ssq/mesh/tri_mesh.h"
 
 namespace ssq::mesh {
@@ -38,5 +39,14 @@ double longest_edge_length(const TriMesh& mesh);
 // The share of the surface area in triangles with an edge longer than
 // `length`: how much of the surface is tessellated coarser than that.
 double long_triangle_area_fraction(const TriMesh& mesh, double length);
+
+// Whether the mesh counts as tessellated coarser than `length`: triangles
+// longer than that cover a quarter of the surface or more, as a CAD part's
+// slivers do (29 % of the shared universal joint, 81 % of the wheel at
+// twice their default quad size), not a fine mesh with a few long triangles
+// (a filled hole: 2 % of the closed bunny), where splitting them only
+// perturbs what follows.
+constexpr double kCoarseTessellation = 0.25;
+bool is_coarse_tessellation(const TriMesh& mesh, double length);
 
 }  // namespace ssq::mesh

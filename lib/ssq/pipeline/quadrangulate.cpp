@@ -40,12 +40,6 @@ constexpr double kTargetTolerance = 0.15;
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
 constexpr int kMaxBandPairs = 501;
-// Automatic bisection: the share of the surface in triangles longer than two
-// target quads from which the input counts as tessellated coarser than the
-// output (a CAD part's slivers: 29 % of the universal joint, 81 % of the
-// wheel), not as a fine mesh with a few long triangles (a filled hole: 2 %
-// of the closed bunny), where splitting them only perturbs the spectrum.
-constexpr double kCoarseTessellation = 0.25;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
@@ -309,8 +303,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   const double long_edge = mesh::long_edge_length(mesh, report.target_faces);
   const bool bisect = options.bisection == Bisection::Always
                           ? mesh::longest_edge_length(mesh) > long_edge
-                          : options.bisection == Bisection::Automatic &&
-                                mesh::long_triangle_area_fraction(mesh, long_edge) >= kCoarseTessellation;
+                          : options.bisection == Bisection::Automatic && mesh::is_coarse_tessellation(mesh, long_edge);
   if (bisect) {
     surface = run.file("bisected.obj");
     run.stage("bisect edges longer than two target quads", "ssq-bisect",
