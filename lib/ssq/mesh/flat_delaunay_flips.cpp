@@ -6,16 +6,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ssq/mesh/edge_key.h"
+
 namespace ssq::mesh {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-using Key = std::uint64_t;
-Key edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<Key>(a) << 32) | static_cast<Key>(b);
-}
 
 double angle_at(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r) {
   const Eigen::Vector3d u = q - p, v = r - p;
@@ -27,7 +23,7 @@ double angle_at(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen:
 FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral) {
   std::vector<std::array<int, 3>> faces;
   for (int f = 0; f < mesh.num_faces(); ++f) faces.push_back({mesh.F()(f, 0), mesh.F()(f, 1), mesh.F()(f, 2)});
-  std::unordered_map<Key, std::array<int, 2>> edge_faces;  // the two faces of an interior edge
+  std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;  // the two faces of an interior edge
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
       auto [it, inserted] = edge_faces.try_emplace(edge_key(faces[f][k], faces[f][(k + 1) % 3]), std::array<int, 2>{f, -1});

@@ -9,16 +9,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ssq/mesh/edge_key.h"
+
 namespace ssq::mesh {
-namespace {
-
-using Key = std::uint64_t;
-Key edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<Key>(a) << 32) | static_cast<Key>(b);
-}
-
-}  // namespace
 
 SplitResult split_long_edges(const TriMesh& mesh, double max_length) {
   if (!(max_length > 0)) throw std::invalid_argument("split_long_edges: max_length must be positive");
@@ -27,7 +20,7 @@ SplitResult split_long_edges(const TriMesh& mesh, double max_length) {
   std::vector<std::array<int, 3>> faces;
   for (int f = 0; f < mesh.num_faces(); ++f) faces.push_back({mesh.F()(f, 0), mesh.F()(f, 1), mesh.F()(f, 2)});
   // Each edge's faces (one or two: the mesh may have a boundary).
-  std::unordered_map<Key, std::vector<int>> edge_faces;
+  std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) edge_faces[edge_key(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
 
