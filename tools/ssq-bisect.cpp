@@ -5,6 +5,7 @@
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/flat_delaunay_flips.h"
 #include "ssq/mesh/split_long_edges.h"
+#include "ssq/pipeline/quadrangulate.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -25,7 +26,8 @@ int main(int argc, char** argv) {
       app->add_option("--max-edge", max_edge, "Split edges longer than this (mesh units)")->check(CLI::PositiveNumber);
   app->add_option("--target-faces", target_faces,
                   "Or derive the length from the quad count the mesh will be remeshed to: --factor times the "
-                  "edge of a square of area (surface area / F)")
+                  "edge of a square of area (surface area / F) [default: ssq-quadrangulate's, 0.6 × the input's "
+                  "vertices]")
       ->check(CLI::PositiveNumber)
       ->excludes(length_option);
   app->add_option("--factor", factor, "With --target-faces: the length in quad edges")
@@ -42,9 +44,12 @@ int main(int argc, char** argv) {
   app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
-    if (!max_edge && !target_faces) throw UsageError("give the length --max-edge L or --target-faces F");
     const mesh::TriMesh mesh = io::load_mesh(mesh_path, {}, io::parse_mesh_format(format));
-    const double length = max_edge ? *max_edge : mesh::long_edge_length(mesh, *target_faces, factor);
+    const double length =
+        max_edge ? *max_edge
+                 : mesh::long_edge_length(mesh, target_faces ? *target_faces
+                                                             : pipeline::default_target_faces(mesh.num_vertices()),
+                                          factor);
     if (if_coarse && !mesh::is_coarse_tessellation(mesh, length)) {
       char line[160];
       std::snprintf(line, sizeof line, "triangles longer than %g cover %.1f %% of the surface, under a quarter: nothing split",

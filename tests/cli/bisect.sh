@@ -29,8 +29,12 @@ ssq-generate sphere --subdivisions 2 -o sphere.obj
 ssq-bisect sphere.obj --max-edge 10 -o same.obj -q
 [ "$(grep -c '^v ' same.obj)" -eq "$(grep -c '^v ' sphere.obj)" ] || fail "a mesh without long edges changed"
 
-# Refusals: no length, both, a bad length, a bad file.
-expect_status 2 ssq-bisect slivers.obj -o x.obj
+# No length: ssq-quadrangulate's default target, 0.6 × 300 = 180 faces.
+ssq-bisect slivers.obj -o default.obj -q
+ssq-bisect slivers.obj --target-faces 180 -o default180.obj -q
+cmp -s default.obj default180.obj || fail "the default length is not that of 180 target faces"
+
+# Refusals: both lengths, a bad length, a bad file.
 expect_status 2 ssq-bisect slivers.obj --max-edge 1 --target-faces 10 -o x.obj
 expect_status 2 ssq-bisect slivers.obj --max-edge -1 -o x.obj
 printf 'v 0 0 0\nf 1 2 3\n' > broken.obj

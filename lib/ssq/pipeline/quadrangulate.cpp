@@ -260,6 +260,10 @@ BandSearch band_search(Runner& run, const std::string& input, int n, int target_
 
 }  // namespace
 
+int default_target_faces(int input_vertices) {
+  return std::max(64, static_cast<int>(std::lround(0.6 * input_vertices)));
+}
+
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   QuadrangulateReport report;
   // Refuse a bad input before creating anything.
@@ -268,7 +272,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   const int n = mesh.num_vertices();
   report.target_faces = options.target_faces ? *options.target_faces
                         : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
-                                                  : std::max(64, static_cast<int>(std::lround(0.6 * n)));
+                                                  : default_target_faces(n);
   if (report.target_faces < 1) throw UsageError("the target size must be positive");
 
   std::string folder = options.keep_folder;

@@ -66,6 +66,10 @@ class StageFailed : public Error {
   int status_;
 };
 
+// The face target when none is given: 0.6 × the input's vertices (a closed
+// quad mesh has about as many faces as vertices), at least 64.
+int default_target_faces(int input_vertices);
+
 // \throw StageFailed with the failing stage's exit status and its name,
 // InputError for an unusable input mesh, IoError for the work folder.
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options);
