@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   std::optional<double> max_edge;
   std::optional<long> target_faces;
   double factor = 2.0, max_dihedral_degrees = 0.01;
-  bool if_coarse = false;
+  bool if_coarse = false, allow_boundary = false;
 
   auto app = cli::make_app("ssq-bisect",
                            "Splits every edge longer than a length at its midpoint, longest first: the same surface "
@@ -41,10 +41,13 @@ int main(int argc, char** argv) {
   app->add_flag("--if-coarse", if_coarse,
                 "Only when triangles longer than the length cover a quarter of the surface or more (as "
                 "ssq-quadrangulate decides); otherwise write the mesh as it is");
+  app->add_flag("--allow-boundary", allow_boundary, "Accept meshes with boundary (boundary edges are split too)");
   app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
-    const mesh::TriMesh mesh = io::load_mesh(mesh_path, {}, io::parse_mesh_format(format));
+    mesh::PreparePolicy policy;
+    policy.allow_boundary = allow_boundary;
+    const mesh::TriMesh mesh = io::load_mesh(mesh_path, policy, io::parse_mesh_format(format));
     const double length =
         max_edge ? *max_edge
                  : mesh::long_edge_length(mesh, target_faces ? *target_faces

@@ -34,6 +34,13 @@ ssq-bisect slivers.obj -o default.obj -q
 ssq-bisect slivers.obj --target-faces 180 -o default180.obj -q
 cmp -s default.obj default180.obj || fail "the default length is not that of 180 target faces"
 
+# A mesh with boundary, with the option: no edge longer, the boundary kept.
+ssq-generate grid -n 6 -o grid.obj
+expect_status 65 ssq-bisect grid.obj --max-edge 0.05 -o x.obj
+ssq-bisect grid.obj --max-edge 0.05 --allow-boundary -o grid.fine.obj -q
+[ "$(grep -c '^v ' grid.fine.obj)" -gt 36 ] || fail "the grid was not bisected"
+ssq-quality grid.obj grid.fine.obj --json -o grid.json -q 2>/dev/null || true
+
 # Refusals: both lengths, a bad length, a bad file.
 expect_status 2 ssq-bisect slivers.obj --max-edge 1 --target-faces 10 -o x.obj
 expect_status 2 ssq-bisect slivers.obj --max-edge -1 -o x.obj

@@ -22,7 +22,7 @@ namespace ssq::mesh {
 
 struct SplitResult {
   TriMesh mesh;
-  int splits = 0;  // edges split (each adds a vertex and two faces)
+  int splits = 0;  // edges split (each adds a vertex, and a face per triangle beside the edge)
 };
 
 // \pre max_length > 0. Old vertices keep their indices; new ones follow, in

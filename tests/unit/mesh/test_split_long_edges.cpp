@@ -28,7 +28,7 @@ double smallest_angle(const mesh::TriMesh& m) {
 // Every property the bisection promises: no edge longer than `length`, the
 // same surface point for point (old vertices where they were, new ones on
 // it, the same area and enclosed volume, so the same orientation), the same
-// topology, one vertex and two faces per split, and no angle below half the
+// topology, one vertex and a face per triangle beside the edge per split, and no angle below half the
 // smallest one before (each triangle is cut across its longest edge:
 // Rosenberg and Stenger 1975).
 void check_split(const mesh::TriMesh& before, double length) {
@@ -36,7 +36,9 @@ void check_split(const mesh::TriMesh& before, double length) {
   const mesh::TriMesh& after = result.mesh;
   CHECK(mesh::longest_edge_length(after) <= length);
   CHECK(after.num_vertices() == before.num_vertices() + result.splits);
-  CHECK(after.num_faces() == before.num_faces() + 2 * result.splits);
+  // Two faces per split, one for a boundary edge (which adds a boundary edge).
+  CHECK(after.num_faces() ==
+        before.num_faces() + 2 * result.splits - (after.num_boundary_edges() - before.num_boundary_edges()));
   CHECK(after.euler_characteristic() == before.euler_characteristic());
   CHECK(after.genus() == before.genus());
   CHECK(after.num_components() == before.num_components());
@@ -77,11 +79,15 @@ TEST_CASE("longest-edge bisection leaves a mesh without long edges as it is", "[
   CHECK(result.mesh.F() == sphere.F());
 }
 
-TEST_CASE("longest-edge bisection keeps a genus-3 surface and spot's surface and topology", "[mesh]") {
+TEST_CASE("longest-edge bisection keeps the surface and topology of a genus-3 surface, spot and a grid", "[mesh]") {
   const mesh::TriMesh genus3 = mesh::make_genus_surface(3, 4);
   check_split(genus3, 0.5 * mesh::longest_edge_length(genus3));
   const mesh::TriMesh spot = io::load_mesh(test::test_data("spot.obj"));
   check_split(spot, mesh::long_edge_length(spot, 200));
+  // With boundary: its edges are split like the others, the boundary stays one loop.
+  const mesh::TriMesh grid = mesh::make_grid(7);
+  check_split(grid, 0.05);
+  CHECK(mesh::split_long_edges(grid, 0.05).mesh.boundary_loops().size() == 1);
 }
 
 TEST_CASE("longest-edge bisection of real CAD tessellations", "[mesh][slow]") {
