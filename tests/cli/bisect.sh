@@ -39,7 +39,6 @@ ssq-generate grid -n 6 -o grid.obj
 expect_status 65 ssq-bisect grid.obj --max-edge 0.05 -o x.obj
 ssq-bisect grid.obj --max-edge 0.05 --allow-boundary -o grid.fine.obj -q
 [ "$(grep -c '^v ' grid.fine.obj)" -gt 36 ] || fail "the grid was not bisected"
-ssq-quality grid.obj grid.fine.obj --json -o grid.json -q 2>/dev/null || true
 
 # Refusals: both lengths, a bad length, a bad file.
 expect_status 2 ssq-bisect slivers.obj --max-edge 1 --target-faces 10 -o x.obj
