@@ -28,7 +28,8 @@ for name in spot bob fandisk; do
     python3 - "$name.$kind.param.json" unrefined.json >>refinement.txt <<'PY'
 import json, sys
 (r, u) = (json.load(open(f)) for f in sys.argv[1:])
-key = lambda p: (p["distortion"]["flipped_triangles"], p["merged_edges"])
+# As relaxed: before the final untangling, which refinements are judged by.
+key = lambda p: (p["relaxed_distortion"]["flipped_triangles"], p["merged_edges"])
 kept = sum(i["refinements"] for i in r["iterations"])
 print(json.dumps({"run": sys.argv[1], "unrefined": key(u), "refined": key(r), "kept": kept}))
 PY

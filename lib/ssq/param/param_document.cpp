@@ -63,6 +63,7 @@ io::Json to_json(const mesh::TriMesh& mesh, const RelaxResult& result, const io:
                           {"reused_symbolic", r.reused_symbolic}});
   doc["iterations"] = std::move(iterations);
   doc["distortion"] = distortion_json(result.distortion);
+  doc["relaxed_distortion"] = distortion_json(result.relaxed_distortion);
   doc["parametric_distortion"] = result.distortion.mean;
   doc["converged"] = result.converged;
   doc["merged_edges"] = result.merged_edges;

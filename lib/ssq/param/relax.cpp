@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "ssq/complex/refine.h"
+#include "ssq/param/untangle.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -313,6 +314,16 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
     while (!atlas && next < candidates.size()) atlas = chart_split(mesh, best_base, best_defects, candidates[next++]);
     if (!atlas) break;
     log::info("refinement: " + std::to_string(atlas->num_patches()) + " patches");
+  }
+  // Refinements are judged by what the relaxation reached; the parameterization
+  // returned has its folds untangled.
+  result.relaxed_distortion = best.distortion;
+  const UntangleResult untangled = untangle_charts(*best.atlas);
+  if (untangled.flipped_before > 0) {
+    best.distortion = measure_distortion(*best.atlas);
+    log::info("untangling: " + std::to_string(untangled.flipped_before) + " -> " +
+              std::to_string(untangled.flipped_after) + " flipped triangles, " + std::to_string(untangled.moves) +
+              " vertex moves in " + std::to_string(untangled.sweeps) + " sweeps");
   }
   result.relaxed = complex_of(best);
   result.converged = best.converged;

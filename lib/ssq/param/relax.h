@@ -3,7 +3,8 @@
 // of the complex (§5.2): solve, swap out-of-range vertices across patch
 // boundaries, relocate nodes, until nothing improves; then, while merged
 // paths or folds remain, refine the complex once by anti-cancellation at a
-// branch point (§5.2.3) and relax again, keeping the best parameterization.
+// branch point (§5.2.3) and relax again, keeping the best parameterization,
+// whose folds are finally untangled (untangle.h).
 #include <memory>
 #include <vector>
 
@@ -58,6 +59,7 @@ struct RelaxResult {
   complex::Complex relaxed;                // nodes moved, arcs re-traced
   std::vector<IterationRecord> iterations;
   Distortion distortion;                   // of the returned parameterization
+  Distortion relaxed_distortion;           // of the same before untangling, which refinements are judged by
   int merged_edges = 0;                    // of the re-traced arcs
   int mean_value_vertices = 0;
   int chart_defects = 0;                   // Atlas::chart_defects() of the input complex

@@ -113,9 +113,10 @@ TEST_CASE("refinement by anti-cancellation: kept only when it improves, logged a
         const auto without = param::relax(mesh, c, plain);
         const auto with = param::relax(mesh, c);
         CHECK(without.refinements == 0);
-        // Never worse than relaxing the input complex alone.
-        CHECK(std::make_tuple(with.distortion.flipped, with.merged_edges) <=
-              std::make_tuple(without.distortion.flipped, without.merged_edges));
+        // Never worse than relaxing the input complex alone (as relaxed, before the untangling).
+        CHECK(std::make_tuple(with.relaxed_distortion.flipped, with.merged_edges) <=
+              std::make_tuple(without.relaxed_distortion.flipped, without.merged_edges));
+        CHECK(with.distortion.flipped <= with.relaxed_distortion.flipped);
         // Each kept refinement added one extremum (and a saddle in the primal) and is in the log.
         const bool primal_kind = c.kind == complex::ComplexKind::Primal;
         CHECK(with.relaxed.nodes.size() == c.nodes.size() + (primal_kind ? 2 : 1) * with.refinements);
