@@ -318,7 +318,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   // Refinements are judged by what the relaxation reached; the parameterization
   // returned has its folds untangled.
   result.relaxed_distortion = best.distortion;
-  const UntangleResult untangled = untangle_charts(*best.atlas);
+  const UntangleResult untangled = options.untangle ? untangle_charts(*best.atlas) : UntangleResult{};
   if (untangled.flipped_before > 0) {
     best.distortion = measure_distortion(*best.atlas);
     log::info("untangling: " + std::to_string(untangled.flipped_before) + " -> " +

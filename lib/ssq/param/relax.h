@@ -52,6 +52,9 @@ struct RelaxOptions {
   // Refinements by anti-cancellation (§5.2.3) when relaxation converges with
   // merged paths or flipped triangles left; 0 relaxes the input complex only.
   int max_refinements = 8;
+  // Untangle the folds of the returned parameterization (untangle.h). The
+  // selection (§5.4) ranks complexes by one step as the paper does, without.
+  bool untangle = true;
 };
 
 struct RelaxResult {

@@ -133,6 +133,7 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
         param::RelaxOptions relax_options;
         relax_options.max_iterations = 1;
         relax_options.max_refinements = 0;  // §5.4 ranks complexes after one step, unrefined
+        relax_options.untangle = false;
         const param::RelaxResult result = param::relax(mesh, w.complex, relax_options);
         w.candidate.relaxed = true;
         w.candidate.distortion = result.distortion.mean;

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include "morse/morse_fixtures.h"
 #include "param/grid_complex.h"
+#include "ssq/morse/morse_smale.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/param/atlas.h"
 #include "ssq/param/param_solver.h"
@@ -57,4 +59,26 @@ TEST_CASE("untangling leaves a bijective parameterization as it is and mends a r
   CHECK(mended.flipped_before > 0);
   CHECK(mended.flipped_after < mended.flipped_before);
   CHECK(param::measure_distortion(atlas).flipped == mended.flipped_after);
+}
+
+TEST_CASE("relax untangles its result unless told not to, and reports what the relaxation reached", "[param]") {
+  // Relaxation alone leaves folds on this complex of a genus-2 surface.
+  const auto mesh = mesh::make_genus_surface(2, 10);
+  const auto vectors = test::low_eigenvectors(mesh, 24);
+  const auto primal = morse::morse_smale_complex(mesh, test::column(vectors, 17));
+  param::RelaxOptions options;
+  options.max_refinements = 0;
+  options.untangle = false;
+  const auto raw = param::relax(mesh, primal, options);
+  options.untangle = true;
+  const auto untangled = param::relax(mesh, primal, options);
+  CHECK(raw.distortion.flipped == raw.relaxed_distortion.flipped);
+  CHECK(untangled.relaxed_distortion.flipped == raw.distortion.flipped);  // the same relaxation
+  REQUIRE(raw.distortion.flipped > 0);
+  CHECK(untangled.distortion.flipped < raw.distortion.flipped);
+  // Only vertices of folds move: the other coordinates are the relaxation's.
+  int moved = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) moved += untangled.atlas->uv(v) != raw.atlas->uv(v);
+  CHECK(moved > 0);
+  CHECK(moved <= 3 * raw.distortion.flipped * 20);
 }
