@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     }
     const mesh::SplitResult split = mesh::split_long_edges(mesh, length);
     const mesh::FlipResult flipped =
-        mesh::flip_flat_edges_to_delaunay(split.mesh, max_dihedral_degrees * 3.14159265358979323846 / 180);
+        mesh::flip_flat_edges_to_delaunay(split.mesh, max_dihedral_degrees);
     char line[240];
     std::snprintf(line, sizeof line,
                   "%d edges longer than %g split: %d -> %d vertices, %d -> %d faces; %d flat edges flipped to Delaunay",

@@ -6,12 +6,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "ssq/mesh/edge_key.h"
+#include "ssq/mesh/face_editing.h"
 
 namespace ssq::mesh {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 double angle_at(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r) {
   const Eigen::Vector3d u = q - p, v = r - p;
@@ -20,9 +18,8 @@ double angle_at(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen:
 
 }  // namespace
 
-FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral) {
-  std::vector<std::array<int, 3>> faces;
-  for (int f = 0; f < mesh.num_faces(); ++f) faces.push_back({mesh.F()(f, 0), mesh.F()(f, 1), mesh.F()(f, 2)});
+FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral_degrees) {
+  FaceList faces = face_list(mesh);
   std::unordered_map<std::uint64_t, std::array<int, 2>> edge_faces;  // the two faces of an interior edge
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -48,7 +45,7 @@ FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral)
     if (mesh.twin(h) >= 0 && mesh.tail(h) < mesh.head(h)) queue.emplace_back(mesh.tail(h), mesh.head(h));
   FlipResult result;
   const long limit = 20L * static_cast<long>(queue.size()) + 1000;  // Lawson's flips terminate; a guard against rounding
-  const double cos_limit = std::cos(max_dihedral);
+  const double cos_limit = std::cos(max_dihedral_degrees * M_PI / 180.0);
   while (!queue.empty() && result.flips < limit) {
     int a = queue.front().first, b = queue.front().second;
     queue.pop_front();
@@ -60,7 +57,7 @@ FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral)
     if (!f_forward) std::swap(a, b);  // now f = (a, b, c) and g = (b, a, d), counter-clockwise
     if (c == d || edge_faces.count(edge_key(c, d))) continue;
     if (!(normal(f).dot(normal(g)) >= cos_limit)) continue;
-    if (angle_at(position(c), position(a), position(b)) + angle_at(position(d), position(a), position(b)) <= kPi * (1 + 1e-12))
+    if (angle_at(position(c), position(a), position(b)) + angle_at(position(d), position(a), position(b)) <= M_PI * (1 + 1e-12))
       continue;
     faces[f] = {a, d, c};
     faces[g] = {d, b, c};
@@ -73,10 +70,7 @@ FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral)
     ++result.flips;
     for (const auto& [x, y] : {std::pair{a, d}, {d, b}, {b, c}, {c, a}}) queue.emplace_back(x, y);
   }
-  Faces F(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) F(static_cast<Eigen::Index>(f), k) = faces[f][k];
-  result.mesh = TriMesh(mesh.V(), std::move(F));
+  result.mesh = TriMesh(mesh.V(), to_faces(faces));
   return result;
 }
 

@@ -19,10 +19,11 @@ struct FlipResult {
 };
 
 // Flips edges whose two triangles' normals differ by at most
-// `max_dihedral` radians (the surface moves by at most about that times the
-// edge length: 1e-4 keeps it within 10⁻⁴ of an edge) and whose opposite
-// angles sum to more than π, and whose flipped edge is not an edge already,
-// until none is left. Vertices are unchanged; deterministic.
-FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral = 1e-4);
+// `max_dihedral_degrees` (the surface moves by at most about that angle in
+// radians times the edge length: 0.01° keeps it within 2·10⁻⁴ of an edge)
+// and whose opposite angles sum to more than π, and whose flipped edge is
+// not an edge already, until none is left. Vertices are unchanged;
+// deterministic.
+FlipResult flip_flat_edges_to_delaunay(const TriMesh& mesh, double max_dihedral_degrees = 0.01);
 
 }  // namespace ssq::mesh

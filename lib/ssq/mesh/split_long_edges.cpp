@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "ssq/mesh/edge_key.h"
+#include "ssq/mesh/face_editing.h"
 
 namespace ssq::mesh {
 
@@ -17,8 +17,7 @@ SplitResult split_long_edges(const TriMesh& mesh, double max_length) {
   if (!(max_length > 0)) throw std::invalid_argument("split_long_edges: max_length must be positive");
   std::vector<Eigen::Vector3d> points;
   for (int v = 0; v < mesh.num_vertices(); ++v) points.push_back(mesh.position(v));
-  std::vector<std::array<int, 3>> faces;
-  for (int f = 0; f < mesh.num_faces(); ++f) faces.push_back({mesh.F()(f, 0), mesh.F()(f, 1), mesh.F()(f, 2)});
+  FaceList faces = face_list(mesh);
   // Each edge's faces (one or two: the mesh may have a boundary).
   std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
@@ -70,10 +69,7 @@ SplitResult split_long_edges(const TriMesh& mesh, double max_length) {
 
   Vertices V(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t i = 0; i < points.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  Faces F(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) F(static_cast<Eigen::Index>(f), k) = faces[f][k];
-  result.mesh = TriMesh(std::move(V), std::move(F));
+  result.mesh = TriMesh(std::move(V), to_faces(faces));
   return result;
 }
 

@@ -5,9 +5,6 @@
 #include <cmath>
 
 namespace ssq::util {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 std::optional<HalfPlane> half_plane(const Eigen::Vector2d& a, double b) {
   const double length = a.norm();
@@ -24,9 +21,9 @@ std::optional<InscribedDisc> largest_inscribed_disc(const std::vector<HalfPlane>
   std::vector<double> angles;
   for (const HalfPlane& h : planes) angles.push_back(std::atan2(h.normal.y(), h.normal.x()));
   std::sort(angles.begin(), angles.end());
-  double widest_gap = angles.front() + 2 * kPi - angles.back();
+  double widest_gap = angles.front() + 2 * M_PI - angles.back();
   for (std::size_t i = 1; i < m; ++i) widest_gap = std::max(widest_gap, angles[i] - angles[i - 1]);
-  if (widest_gap > kPi) return std::nullopt;
+  if (widest_gap > M_PI) return std::nullopt;
   double scale = 0;  // for the feasibility tolerance
   for (const HalfPlane& h : planes) scale = std::max(scale, std::abs(h.offset));
   const double slack = 1e-12 * std::max(scale, 1.0);
