@@ -1,4 +1,4 @@
-add_library(ssq_cli STATIC common/cli.cpp)
+add_library(ssq_cli STATIC common/cli.cpp common/finishing_options.cpp)
 target_link_libraries(ssq_cli PUBLIC ssq CLI11::CLI11)
 target_include_directories(ssq_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 

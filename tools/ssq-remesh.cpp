@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "cli.h"
+#include "finishing_options.h"
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
 #include "ssq/param/param_document.h"
@@ -10,7 +11,6 @@
 #include "ssq/remesh/smooth_on_surface.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
-#include "ssq/util/parallel.h"
 
 int main(int argc, char** argv) {
   using namespace ssq;
@@ -18,8 +18,7 @@ int main(int argc, char** argv) {
   std::optional<int> density;
   std::optional<long> target_faces;
   bool patch_ids = false, ascii = false;
-  int smooth_sweeps = 10, fit_sweeps = 10, threads = 0;
-  std::optional<int> fair_sweeps;
+  remesh::FinishingOptions finishing;
 
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
@@ -34,24 +33,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "obj", "ply"}))
       ->capture_default_str();
   app->add_flag("--ascii", ascii, "Write PLY as ASCII");
-  app->add_option("--smooth", smooth_sweeps,
-                  "Sweeps of tangential smoothing near inverted corners and flipped faces, on the input surface (0, with --fit 0 and --fair 0: the §5.3 samples as they are)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  app->add_option("--fit", fit_sweeps,
-                  "Sweeps (per pass) of fitting: vertices of quads that step over a feature (further than 0.2 edge from the input, "
-                  "or leaving input points that far) moved onto it, on the input surface (0: off)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  app->add_option("--fair", fair_sweeps,
-                  "Sweeps of fairing: every vertex moved on the input surface to bring corner angles nearer 90 degrees, "
-                  "the quads no further from the input (0: off) [default: 40 up to 5000 quads, then 200000/quads, "
-                  "at least 10]")
-      ->check(CLI::Range(0, 1000));
-  app->add_option("--threads", threads,
-                  "Threads for smoothing, fitting and fairing (0: all cores); the result is the same for any count")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
+  cli::add_finishing_options(*app, finishing);
   app->add_flag("--patch-ids", patch_ids, "Write each quad's patch (PLY face property label, OBJ groups patch_<id>)");
 
   return cli::run(*app, argc, argv, [&] {
@@ -73,28 +55,7 @@ int main(int argc, char** argv) {
               (result.uncovered_samples ? ", " + std::to_string(result.uncovered_samples) +
                                               " samples outside every chart triangle (snapped)"
                                         : ""));
-    if (smooth_sweeps > 0) {
-      const remesh::SmoothingResult s = remesh::smooth_on_surface(mesh, result.quads, smooth_sweeps, util::thread_count(threads));
-      if (s.defects_before > 0)
-        log::info("smoothing near inverted corners and flipped faces: " + std::to_string(s.defects_before) + " -> " +
-                  std::to_string(s.defects_after) + " (" + std::to_string(s.moves) + " vertex moves)");
-    }
-    if (fit_sweeps > 0) {
-      const remesh::FittingResult f = remesh::fit_to_surface(mesh, result.quads, fit_sweeps, util::thread_count(threads));
-      char line[160];
-      std::snprintf(line, sizeof line, "fitting: largest distance to the input %g -> %g, %ld vertex moves in %d sweeps",
-                    f.largest_before, f.largest_after, f.moves, f.sweeps);
-      log::info(line);
-    }
-    const int fairing =
-        fair_sweeps ? *fair_sweeps : remesh::default_fairing_sweeps(static_cast<long>(result.quads.faces.size()));
-    if (fairing > 0) {
-      const remesh::FairingResult f = remesh::fair_on_surface(mesh, result.quads, fairing, util::thread_count(threads));
-      char line[160];
-      std::snprintf(line, sizeof line, "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
-                    f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);
-      log::info(line);
-    }
+    remesh::finish_on_surface(mesh, result.quads, finishing);
     io::MeshAttributes attributes;
     if (patch_ids) attributes.face_label = result.face_patch;
     const io::MeshFormat out_format = format == "ply" ? io::MeshFormat::Ply

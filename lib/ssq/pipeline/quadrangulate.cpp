@@ -407,9 +407,10 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
                       1);
   report.choice = best->candidate;
   const std::string quads = run.file("quads" + context.extension);
-  run.stage("remesh the choice, faired", "ssq-remesh",
-            {surface, best->param, "--target-faces", std::to_string(report.target_faces), "--threads",
-             std::to_string(options.threads), "-o", quads});
+  // The candidate's quads are already repaired and fitted: only fairing is left.
+  run.stage("fair the choice", "ssq-fair",
+            {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
+             quads});
   run.stage("quality of the result", "ssq-quality",
             {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
   const io::Json quality = io::read_document(run.file("quality.json"), "quality");

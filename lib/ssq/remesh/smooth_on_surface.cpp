@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "ssq/quality/quad_quality.h"
 #include "ssq/quality/surface_projector.h"
+#include "ssq/util/log.h"
 #include "ssq/util/parallel.h"
 
 namespace ssq::remesh {
@@ -785,6 +787,34 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
   }
   result.angle_rms_after = rms_degrees(energy);
   return result;
+}
+
+void finish_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, const FinishingOptions& options) {
+  const int threads = util::thread_count(options.threads);
+  char line[160];
+  if (options.smooth_sweeps > 0) {
+    const SmoothingResult s = smooth_on_surface(surface, quads, options.smooth_sweeps, threads);
+    if (s.defects_before > 0) {
+      std::snprintf(line, sizeof line, "smoothing near inverted corners and flipped faces: %ld -> %ld (%ld vertex moves)",
+                    s.defects_before, s.defects_after, s.moves);
+      log::info(line);
+    }
+  }
+  if (options.fit_sweeps > 0) {
+    const FittingResult f = fit_to_surface(surface, quads, options.fit_sweeps, threads);
+    std::snprintf(line, sizeof line, "fitting: largest distance to the input %g -> %g, %ld vertex moves in %d sweeps",
+                  f.largest_before, f.largest_after, f.moves, f.sweeps);
+    log::info(line);
+  }
+  const int fairing = options.fair_sweeps ? *options.fair_sweeps
+                                          : default_fairing_sweeps(static_cast<long>(quads.faces.size()));
+  if (fairing > 0) {
+    const FairingResult f = fair_on_surface(surface, quads, fairing, threads);
+    std::snprintf(line, sizeof line,
+                  "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
+                  f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);
+    log::info(line);
+  }
 }
 
 }  // namespace ssq::remesh

@@ -23,6 +23,8 @@
 // run again (up to 3 times).
 // Connectivity is untouched: the mesh stays conforming, and extraordinary
 // vertices stay at the complex's nodes.
+#include <optional>
+
 #include "ssq/mesh/polygon_soup.h"
 #include "ssq/mesh/tri_mesh.h"
 
@@ -105,5 +107,18 @@ int default_fairing_sweeps(long quads);
 
 // \pre as smooth_on_surface. Deterministic, whatever `threads`.
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads = 1);
+
+// The three in order — repair, fitting, fairing — as ssq-remesh runs them on
+// its grid and ssq-fair on any quad mesh, each step's outcome a line on
+// stderr. A sweep count of 0 skips its step.
+struct FinishingOptions {
+  int smooth_sweeps = 10;
+  int fit_sweeps = 10;
+  std::optional<int> fair_sweeps;  // default_fairing_sweeps(quads) when unset
+  int threads = 0;                 // 0: all cores
+};
+
+// \pre as smooth_on_surface. Deterministic, whatever `threads`.
+void finish_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, const FinishingOptions& options);
 
 }  // namespace ssq::remesh
