@@ -527,7 +527,9 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     return vertices_near(defective, kRadius);
   };
 
-  // One vertex at a time, near every defect, until none is left or no sweep helps.
+  // One vertex at a time, near every defect, until none is left or no vertex
+  // moves (moves that keep the defects wander, and sometimes find a way out
+  // only after tens of sweeps).
   auto vertex_sweeps = [&] {
     for (int sweep = 0; sweep < sweeps; ++sweep) {
       const std::vector<int> region = near_defects();

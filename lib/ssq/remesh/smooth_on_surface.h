@@ -15,7 +15,9 @@
 // the mean itself, for vertices collapsed onto a spine tip). It takes the first move that
 // lowers the defects of the quads around the vertex, or keeps them and leaves
 // their worst scaled Jacobian at least 0.5 (or no worse than it was), unless
-// a later one lowers them further. Sweeps stop when no defect is left.
+// a later one lowers them further. Sweeps stop when no defect is left or no
+// vertex moved (the moves that keep the defects let vertices wander out of a
+// stuck configuration, which can take tens of sweeps).
 // Where single moves are stuck (each would worsen a quad before the next
 // could mend it), each cluster of defective quads is smoothed as a whole:
 // the vertices within 2, 4 or 8 edges of it step to their neighbours' mean,
@@ -112,7 +114,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
 // its grid and ssq-fair on any quad mesh, each step's outcome a line on
 // stderr. A sweep count of 0 skips its step.
 struct FinishingOptions {
-  int smooth_sweeps = 10;
+  int smooth_sweeps = 30;
   int fit_sweeps = 10;
   std::optional<int> fair_sweeps;  // default_fairing_sweeps(quads) when unset
   int threads = 0;                 // 0: all cores
