@@ -17,6 +17,7 @@
 
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
+#include "ssq/mesh/components.h"
 #include "ssq/mesh/split_long_edges.h"
 #include "ssq/pipeline/process.h"
 #include "ssq/util/log.h"
@@ -40,6 +41,8 @@ constexpr double kTargetTolerance = 0.15;
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
 constexpr int kMaxBandPairs = 501;
+// The fewest quads a component of an assembly is given (a cube's 6).
+constexpr int kLeastComponentFaces = 6;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
@@ -113,6 +116,9 @@ class Runner {
     io::write_file_atomically(to, io::read_file(from));
     script_ += "cp " + shell_quote(from) + " " + shell_quote(to) + "\n";
   }
+
+  // A comment line in the script, for what the driver does itself.
+  void note(const std::string& text) { script_ += "# " + text + "\n"; }
 
   std::string file(const std::string& name) const { return folder_ + "/" + name; }
   // For error messages: where the work files are, if they are kept.
@@ -258,47 +264,10 @@ BandSearch band_search(Runner& run, const std::string& input, int n, int target_
   return band;
 }
 
-}  // namespace
-
-int default_target_faces(int input_vertices) {
-  return std::max(64, static_cast<int>(std::lround(0.6 * input_vertices)));
-}
-
-QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
-  QuadrangulateReport report;
-  // Refuse a bad input before creating anything.
-  const mesh::TriMesh mesh = io::load_mesh(options.input);
-  const std::string input = fs::absolute(options.input).string();
+// The pipeline on one connected surface `mesh` (read from `input`).
+void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
+                           const std::string& input, QuadrangulateReport& report) {
   const int n = mesh.num_vertices();
-  report.target_faces = options.target_faces ? *options.target_faces
-                        : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
-                                                  : default_target_faces(n);
-  if (report.target_faces < 1) throw UsageError("the target size must be positive");
-
-  std::string folder = options.keep_folder;
-  if (folder.empty()) {
-    std::string pattern = (fs::temp_directory_path() / "ssq-quadrangulate.XXXXXX").string();
-    if (!mkdtemp(&pattern[0])) throw IoError("cannot create a temporary work folder: " + std::string(std::strerror(errno)));
-    folder = pattern;
-  } else {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw IoError(folder + ": cannot create the work folder: " + ec.message());
-    folder = fs::absolute(folder).string();
-  }
-  report.work_folder = folder;
-  struct Cleanup {
-    std::string folder;
-    bool keep;
-    ~Cleanup() {
-      if (!keep) {
-        std::error_code ec;
-        fs::remove_all(folder, ec);
-      }
-    }
-  } cleanup{folder, !options.keep_folder.empty()};
-
-  Runner run(options, report, folder);
   // A CAD tessellation's slivers, cut where they are longer than two target
   // quads (mesh/split_long_edges.h); every later stage works on the same
   // surface in these triangles, and the result is measured against the input.
@@ -423,6 +392,116 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   run.copy(quads, fs::absolute(options.output).string());
   run.copy(best->param, run.file("param.json"));
 
+}
+
+
+// An assembly: each connected component through its own ssq-quadrangulate
+// (every stage needs one connected surface), with a share of the face target
+// proportional to its area so that quads are alike in size across parts,
+// then the parts' quads joined in component order and measured together.
+void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
+                              const std::string& input, QuadrangulateReport& report) {
+  const std::vector<mesh::Component> components = mesh::split_components(mesh);
+  double total_area = 0;
+  for (const mesh::Component& c : components) total_area += c.area;
+  const std::string extension = fs::path(options.output).extension().string();
+  const char* bisection = options.bisection == Bisection::Always  ? "always"
+                          : options.bisection == Bisection::Never ? "never"
+                                                                  : "auto";
+  std::vector<mesh::PolygonSoup> parts;
+  report.components = io::Json::array();
+  double largest = -1;
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    const std::string name = "component." + std::to_string(i + 1);
+    const std::string part = run.file(name + ".obj"), quads = run.file(name + ".quads" + extension);
+    io::write_mesh(part, components[i].soup);
+    run.note(name + ".obj: connected component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) +
+             " of " + input + ", written by ssq-quadrangulate");
+    const int target = std::max(kLeastComponentFaces, static_cast<int>(std::lround(report.target_faces *
+                                                                                   components[i].area / total_area)));
+    std::vector<std::string> args = {part, "-o", quads, "--target-faces", std::to_string(target), "--keep",
+                                     run.file(name), "--density", std::to_string(options.preferred_density),
+                                     "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
+                                     "--candidates", std::to_string(options.fine_pairs), "--threads",
+                                     std::to_string(options.threads)};
+    if (options.require_valid) args.push_back("--require-valid");
+    run.stage("component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) + " (" +
+                  std::to_string(components[i].soup.V.rows()) + " vertices)",
+              "ssq-quadrangulate", args);
+    const io::Json record = io::read_document(run.file(name + "/pipeline.json"), "pipeline");
+    report.target_patches += record["target_patches"].get<int>();
+    report.components.push_back({{"mesh", part},
+                                 {"vertices", components[i].soup.V.rows()},
+                                 {"area", components[i].area},
+                                 {"target_faces", target},
+                                 {"work_folder", run.file(name)},
+                                 {"winner", record["winner"]},
+                                 {"valid", record["valid"]},
+                                 {"failures", record["failures"]}});
+    if (components[i].area > largest) largest = components[i].area, report.choice = record["winner"];
+    parts.push_back(io::read_polygon_soup(quads));
+  }
+  const std::string quads = run.file("quads" + extension);
+  io::write_mesh(quads, mesh::concatenate(parts));
+  run.note("quads" + extension + ": the components' quads joined in order, written by ssq-quadrangulate");
+  run.stage("quality of the result", "ssq-quality",
+            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
+  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  report.valid = quality["valid"].get<bool>();
+  report.failures = quality["failures"].get<std::vector<std::string>>();
+  if (options.require_valid && !report.valid)
+    throw StageFailed("the joined components are not a valid quad mesh (" + report.failures.front() +
+                          "); nothing written" + run.where(),
+                      1);
+  run.copy(quads, fs::absolute(options.output).string());
+}
+
+}  // namespace
+
+int default_target_faces(int input_vertices) {
+  return std::max(64, static_cast<int>(std::lround(0.6 * input_vertices)));
+}
+
+QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
+  QuadrangulateReport report;
+  // Refuse a bad input before creating anything.
+  mesh::PreparePolicy policy;  // an assembly is remeshed part by part
+  policy.allow_components = true;
+  const mesh::TriMesh mesh = io::load_mesh(options.input, policy);
+  const std::string input = fs::absolute(options.input).string();
+  report.target_faces = options.target_faces ? *options.target_faces
+                        : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
+                                                  : default_target_faces(mesh.num_vertices());
+  if (report.target_faces < 1) throw UsageError("the target size must be positive");
+
+  std::string folder = options.keep_folder;
+  if (folder.empty()) {
+    std::string pattern = (fs::temp_directory_path() / "ssq-quadrangulate.XXXXXX").string();
+    if (!mkdtemp(&pattern[0])) throw IoError("cannot create a temporary work folder: " + std::string(std::strerror(errno)));
+    folder = pattern;
+  } else {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw IoError(folder + ": cannot create the work folder: " + ec.message());
+    folder = fs::absolute(folder).string();
+  }
+  report.work_folder = folder;
+  struct Cleanup {
+    std::string folder;
+    bool keep;
+    ~Cleanup() {
+      if (!keep) {
+        std::error_code ec;
+        fs::remove_all(folder, ec);
+      }
+    }
+  } cleanup{folder, !options.keep_folder.empty()};
+
+  Runner run(options, report, folder);
+  if (mesh.num_components() > 1)
+    quadrangulate_components(run, options, mesh, input, report);
+  else
+    quadrangulate_surface(run, options, mesh, input, report);
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
   io::write_document(run.file("pipeline.json"), to_json(report));
@@ -442,6 +521,7 @@ io::Json to_json(const QuadrangulateReport& report) {
   document["work_folder"] = report.work_folder;
   document["valid"] = report.valid;
   document["failures"] = report.failures;
+  if (!report.components.is_null()) document["components"] = report.components;
   return document;
 }
 

@@ -50,7 +50,8 @@ struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
   int target_patches = 0;
-  io::Json choice;  // the winning candidate of ssq-select
+  io::Json choice;  // the winning candidate of ssq-select (of the largest component's, for an assembly)
+  io::Json components;  // for an assembly: per connected component, its target, work folder, winner and verdict
   std::string work_folder;
   bool valid = false;                 // ssq-quality's verdict on the output
   std::vector<std::string> failures;  // its reasons when not valid
