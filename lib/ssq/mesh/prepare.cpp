@@ -23,6 +23,15 @@ std::string face_text(const std::vector<int>& face) {
   return s;
 }
 
+// Vertices at exactly the position of a lower-numbered one: what an
+// unwelded export (every face with its own corners, as STL stores them) has.
+int repeated_positions(const Vertices& V) {
+  std::vector<std::array<double, 3>> points(V.rows());
+  for (Eigen::Index v = 0; v < V.rows(); ++v) points[v] = {V(v, 0), V(v, 1), V(v, 2)};
+  std::sort(points.begin(), points.end());
+  return static_cast<int>(points.end() - std::unique(points.begin(), points.end()));
+}
+
 }  // namespace
 
 TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const PreparePolicy& policy) {
@@ -89,11 +98,18 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   } catch (const InputError& e) {
     fail(e.what());
   }
-  if (!policy.allow_boundary && !mesh.is_closed())
+  if (!policy.allow_boundary && !mesh.is_closed()) {
+    const int repeated = repeated_positions(mesh.V());
     fail("surface is not closed: " + std::to_string(mesh.num_boundary_edges()) + " boundary edges in " +
-         std::to_string(mesh.boundary_loops().size()) + " loops (this stage needs a closed surface)");
+         std::to_string(mesh.boundary_loops().size()) + " loops (this stage needs a closed surface)" +
+         (repeated ? "; " + std::to_string(repeated) +
+                         " vertices repeat another's position: weld coincident vertices first (an unwelded "
+                         "export, as from STL)"
+                   : ""));
+  }
   if (!policy.allow_components && mesh.num_components() > 1)
-    fail("mesh has " + std::to_string(mesh.num_components()) + " connected components (expected one)");
+    fail("mesh has " + std::to_string(mesh.num_components()) +
+         " connected components (expected one; ssq-quadrangulate remeshes them one by one)");
   return mesh;
 }
 

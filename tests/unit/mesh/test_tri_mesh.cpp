@@ -162,6 +162,18 @@ TEST_CASE("prepare_mesh names each defect", "[mesh]") {
   auto open = tet;
   open.faces.pop_back();
   expect_refusal(open, "3 boundary edges in 1 loops");
+  CHECK_THROWS_WITH(mesh::prepare_mesh(open, "in.obj"), !Catch::Contains("weld"));
+
+  // Unwelded: every face with its own three corners, as an STL export is.
+  mesh::PolygonSoup unwelded;
+  unwelded.V.resize(3 * static_cast<int>(tet.faces.size()), 3);
+  for (std::size_t f = 0; f < tet.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      unwelded.V.row(3 * f + k) = tet.V.row(tet.faces[f][k]);
+      unwelded.faces.resize(f + 1);
+      unwelded.faces[f].push_back(static_cast<int>(3 * f + k));
+    }
+  expect_refusal(unwelded, "8 vertices repeat another's position: weld coincident vertices first");
 
   auto extra = tet;
   extra.V.conservativeResize(6, 3);
