@@ -264,6 +264,21 @@ BandSearch band_search(Runner& run, const std::string& input, int n, int target_
   return band;
 }
 
+// The result measured against the input (its verdict is the report's) and
+// copied to the output; with --require-valid an invalid one is refused,
+// `refusal` followed by the first failed check.
+void deliver(Runner& run, const QuadrangulateOptions& options, const std::string& input, const std::string& quads,
+             const std::string& refusal, QuadrangulateReport& report) {
+  run.stage("quality of the result", "ssq-quality",
+            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
+  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  report.valid = quality["valid"].get<bool>();
+  report.failures = quality["failures"].get<std::vector<std::string>>();
+  if (options.require_valid && !report.valid)
+    throw StageFailed(refusal + report.failures.front() + "); nothing written" + run.where(), 1);
+  run.copy(quads, fs::absolute(options.output).string());
+}
+
 // The pipeline on one connected surface `mesh` (read from `input`).
 void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
                            const std::string& input, QuadrangulateReport& report) {
@@ -380,16 +395,8 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   run.stage("fair the choice", "ssq-fair",
             {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
              quads});
-  run.stage("quality of the result", "ssq-quality",
-            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
-  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
-  report.valid = quality["valid"].get<bool>();
-  report.failures = quality["failures"].get<std::vector<std::string>>();
-  if (options.require_valid && !report.valid)
-    throw StageFailed("none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: " +
-                          report.failures.front() + "); nothing written" + run.where(),
-                      1);
-  run.copy(quads, fs::absolute(options.output).string());
+  deliver(run, options, input, quads,
+          "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ", report);
   run.copy(best->param, run.file("param.json"));
 
 }
@@ -444,16 +451,7 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
   const std::string quads = run.file("quads" + extension);
   io::write_mesh(quads, mesh::concatenate(parts));
   run.note("quads" + extension + ": the components' quads joined in order, written by ssq-quadrangulate");
-  run.stage("quality of the result", "ssq-quality",
-            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
-  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
-  report.valid = quality["valid"].get<bool>();
-  report.failures = quality["failures"].get<std::vector<std::string>>();
-  if (options.require_valid && !report.valid)
-    throw StageFailed("the joined components are not a valid quad mesh (" + report.failures.front() +
-                          "); nothing written" + run.where(),
-                      1);
-  run.copy(quads, fs::absolute(options.output).string());
+  deliver(run, options, input, quads, "the joined components are not a valid quad mesh (", report);
 }
 
 }  // namespace
