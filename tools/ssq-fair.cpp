@@ -38,9 +38,6 @@ int main(int argc, char** argv) {
         throw InputError(source + ": face " + std::to_string(f + 1) + " has " +
                          std::to_string(quads.faces[f].size()) + " vertices; ssq-fair moves pure quad meshes only");
     remesh::finish_on_surface(surface, quads, finishing);
-    const io::MeshFormat out_format = format == "ply" ? io::MeshFormat::Ply
-                                      : format == "obj" ? io::MeshFormat::Obj
-                                                        : io::MeshFormat::Auto;
-    io::write_mesh(output, quads, {}, out_format, ascii);
+    io::write_mesh(output, quads, {}, io::parse_mesh_format(format), ascii);
   });
 }

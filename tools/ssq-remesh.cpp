@@ -58,9 +58,6 @@ int main(int argc, char** argv) {
     remesh::finish_on_surface(mesh, result.quads, finishing);
     io::MeshAttributes attributes;
     if (patch_ids) attributes.face_label = result.face_patch;
-    const io::MeshFormat out_format = format == "ply" ? io::MeshFormat::Ply
-                                      : format == "obj" ? io::MeshFormat::Obj
-                                                        : io::MeshFormat::Auto;
-    io::write_mesh(output, result.quads, attributes, out_format, ascii);
+    io::write_mesh(output, result.quads, attributes, io::parse_mesh_format(format), ascii);
   });
 }

@@ -1,37 +1,16 @@
 #include "ssq/mesh/components.h"
 
-#include <numeric>
-
 namespace ssq::mesh {
 
 std::vector<Component> split_components(const TriMesh& mesh) {
-  const int nv = mesh.num_vertices();
-  std::vector<int> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (int f = 0; f < mesh.num_faces(); ++f)
-    for (int k = 1; k < 3; ++k) {
-      const int a = root(mesh.F()(f, 0)), b = root(mesh.F()(f, k));
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the root is the lowest vertex
-    }
-  std::vector<int> component(nv, -1), local(nv, -1), counts;
-  for (int v = 0; v < nv; ++v) {
-    const int r = root(v);
-    if (component[r] < 0) component[r] = static_cast<int>(counts.size()), counts.push_back(0);
-    component[v] = component[r];
-    local[v] = counts[component[v]]++;
-  }
-  std::vector<Component> out(counts.size());
+  std::vector<Component> out(mesh.num_components());
+  std::vector<int> local(mesh.num_vertices()), counts(out.size(), 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) local[v] = counts[mesh.component(v)]++;
   for (std::size_t c = 0; c < out.size(); ++c) out[c].soup.V.resize(counts[c], 3);
-  for (int v = 0; v < nv; ++v) out[component[v]].soup.V.row(local[v]) = mesh.V().row(v);
+  for (int v = 0; v < mesh.num_vertices(); ++v) out[mesh.component(v)].soup.V.row(local[v]) = mesh.V().row(v);
   for (int f = 0; f < mesh.num_faces(); ++f) {
-    Component& c = out[component[mesh.F()(f, 0)]];
-    const Eigen::Vector3d a = mesh.position(mesh.F()(f, 0)), b = mesh.position(mesh.F()(f, 1)),
-                          d = mesh.position(mesh.F()(f, 2));
-    c.area += 0.5 * (b - a).cross(d - a).norm();
+    Component& c = out[mesh.component(mesh.F()(f, 0))];
+    c.area += mesh.face_area(f);
     c.soup.faces.push_back({local[mesh.F()(f, 0)], local[mesh.F()(f, 1)], local[mesh.F()(f, 2)]});
   }
   return out;

@@ -153,8 +153,12 @@ void TriMesh::build_adjacency() {
   };
   for (int h = 0; h < nh; ++h) parent[find(tail(h))] = find(head(h));
   num_components_ = 0;
-  for (int v = 0; v < nv; ++v)
-    if (find(v) == v) ++num_components_;
+  component_.assign(nv, -1);
+  for (int v = 0; v < nv; ++v) {
+    const int root = find(v);
+    if (component_[root] < 0) component_[root] = num_components_++;  // v is its component's lowest vertex
+    component_[v] = component_[root];
+  }
 }
 
 std::vector<int> TriMesh::one_ring(int v) const {

@@ -49,6 +49,8 @@ class TriMesh {
   bool is_closed() const { return num_boundary_edges_ == 0; }
   int euler_characteristic() const { return num_vertices() - num_edges() + num_faces(); }
   int num_components() const { return num_components_; }
+  // Connected component of vertex v, numbered in order of each one's lowest vertex.
+  int component(int v) const { return component_[v]; }
   // Genus of the (possibly bounded) surface: (2c − χ − b) / 2.
   int genus() const;
 
@@ -111,6 +113,7 @@ class TriMesh {
   int num_edges_ = 0;
   int num_boundary_edges_ = 0;
   int num_components_ = 0;
+  std::vector<int> component_;
 };
 
 }  // namespace ssq::mesh

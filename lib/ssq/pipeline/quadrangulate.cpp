@@ -398,9 +398,7 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   deliver(run, options, input, quads,
           "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ", report);
   run.copy(best->param, run.file("param.json"));
-
 }
-
 
 // An assembly: each connected component through its own ssq-quadrangulate
 // (every stage needs one connected surface), with a share of the face target

@@ -1,5 +1,5 @@
 #include <catch2/catch.hpp>
-#include <cmath>
+#include <algorithm>
 
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/components.h"
@@ -10,15 +10,6 @@
 using namespace ssq;
 
 namespace {
-
-double area(const mesh::TriMesh& m) {
-  double a = 0;
-  for (int f = 0; f < m.num_faces(); ++f)
-    a += 0.5 * (m.position(m.F()(f, 1)) - m.position(m.F()(f, 0)))
-                   .cross(m.position(m.F()(f, 2)) - m.position(m.F()(f, 0)))
-                   .norm();
-  return a;
-}
 
 // A sphere, then a torus moved beside it, then a smaller sphere: one file, three parts.
 mesh::PolygonSoup assembly() {
@@ -49,11 +40,11 @@ TEST_CASE("an assembly splits into its closed parts and joins back to the same m
     const mesh::TriMesh part = mesh::prepare_mesh(parts[i].soup, "part");  // closed, connected, manifold
     CHECK(part.num_components() == 1);
     CHECK(part.euler_characteristic() == 2 - 2 * genus[i]);
-    CHECK(parts[i].area == Approx(area(part)).epsilon(1e-12));
+    CHECK(parts[i].area == Approx(part.surface_area()).epsilon(1e-12));
     total += parts[i].area;
     soups.push_back(parts[i].soup);
   }
-  CHECK(total == Approx(area(whole)).epsilon(1e-12));
+  CHECK(total == Approx(whole.surface_area()).epsilon(1e-12));
   CHECK(parts[2].area < parts[0].area);  // the small sphere: 1/16 of the area
 
   // Written part after part, the split is the identity on joining.
