@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
                   "Preferred d × d quads per patch: the face target divided by d² gives the patch count")
       ->check(CLI::Range(2, 64))
       ->capture_default_str();
+  app->add_option("--smaller-layouts", options.smaller_layouts,
+                  "Layouts of smaller patches (d × 0.62 each) tried when no candidate is valid, within 2 % Hausdorff "
+                  "distance and on target (0: never)")
+      ->check(CLI::Range(0, 4))
+      ->capture_default_str();
   const std::map<std::string, pipeline::Bisection> bisections = {{"auto", pipeline::Bisection::Automatic},
                                                                  {"always", pipeline::Bisection::Always},
                                                                  {"never", pipeline::Bisection::Never}};

@@ -66,28 +66,9 @@ else
 fi
 echo "spot: valid $valid, --require-valid exit $status"
 # Unless the result is valid and within 1 % of the input (which ends the
-# search), no valid candidate tried that ranks as high otherwise (on target
-# if the choice is, from a bijective parameterization if the choice is) is
-# closer to the input than the choice was before its final fairing.
-if ! jq -e '.valid and .distance.hausdorff_relative <= 0.01' spotwork/quality.json >/dev/null; then
-  bijective() { jq -e '.distortion.flipped_triangles == 0 and .merged_edges == 0 and .chart_defects == 0' "$1" >/dev/null; }
-  target=$(jq .target_faces spotwork/pipeline.json)
-  on_target() { jq -e --argjson t "$target" '(.quad.quads - $t | fabs) <= 0.15 * $t' "$1" >/dev/null; }
-  chosen_quality=
-  for p in spotwork/param.[0-9]*.json; do
-    cmp -s "$p" spotwork/param.json && chosen_quality=${p/param./quality.}
-  done
-  [ -n "$chosen_quality" ] || fail "param.json is none of the candidates' parameterizations"
-  chosen=$(jq '.distance.hausdorff_relative' "$chosen_quality")
-  for q in spotwork/quality.[0-9]*.json; do
-    p=${q/quality./param.}
-    jq -e .valid "$q" >/dev/null || continue
-    { on_target "$q" || ! on_target "$chosen_quality"; } || continue
-    { bijective "$p" || ! bijective spotwork/param.json; } || continue
-    jq -e --argjson chosen "$chosen" '.distance.hausdorff_relative >= $chosen' "$q" >/dev/null ||
-      fail "$q is valid, ranks as high and is closer to the input than the choice ($chosen_quality)"
-  done
-fi
+# search), no valid candidate tried that ranks as high otherwise is closer to
+# the input than the choice (tests/cli/driver_choice.py).
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" spotwork >/dev/null || fail "the choice among spot's candidates"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

@@ -34,6 +34,13 @@ constexpr std::size_t kRelaxationAttempts = 8;
 // bounding-box diagonal) ends the search; a valid one that cuts across thin
 // features (a quad spanning a leg's tip is as valid as any) does not.
 constexpr double kFaithfulHausdorff = 0.01;
+// Short of it, closeness counts in steps of this factor (Attempt::remoteness).
+constexpr double kRemotenessStep = 2;
+// Layouts of smaller patches are tried unless a valid result on target is
+// this close: they cost irregular nodes (spot at 3 × 3 quads per patch: 62
+// extraordinary vertices instead of 10, for a Hausdorff distance of 0.72 %
+// instead of 1.49 %), worth it where a protrusion is cut, not for that.
+constexpr double kAcceptableHausdorff = 0.02;
 // ... and so must a face count within this fraction of the target (with d × d
 // quads per patch, the face count moves in steps of (2d + 1) per patch).
 constexpr double kTargetTolerance = 0.15;
@@ -43,6 +50,10 @@ constexpr double kBandShortfall = 0.85;
 constexpr int kMaxBandPairs = 501;
 // The fewest quads a component of an assembly is given (a cube's 6).
 constexpr int kLeastComponentFaces = 6;
+// Each layout of smaller patches tried has this fraction of the previous
+// one's d (rounded, at least 2): 8, 5, 3 by default, about 2.6 and 7 times
+// the patches.
+constexpr double kSmallerDensity = 0.62;
 
 std::string shell_quote(const std::string& s) {
   if (s.find_first_of(" \t\n'\"\\$`*?[]{}()<>|&;#~") == std::string::npos && !s.empty()) return s;
@@ -120,7 +131,16 @@ class Runner {
   // A comment line in the script, for what the driver does itself.
   void note(const std::string& text) { script_ += "# " + text + "\n"; }
 
-  std::string file(const std::string& name) const { return folder_ + "/" + name; }
+  std::string file(const std::string& name) const { return folder_ + "/" + subfolder_ + name; }
+  // Where file() puts later files: `name` inside the work folder ("" for the folder itself).
+  void enter_subfolder(const std::string& name) {
+    subfolder_ = name.empty() ? "" : name + "/";
+    if (name.empty()) return;
+    std::error_code ec;
+    fs::create_directories(folder_ + "/" + name, ec);
+    if (ec) throw IoError(folder_ + "/" + name + ": cannot create the folder: " + ec.message());
+    script_ += "mkdir -p " + shell_quote(folder_ + "/" + name) + "\n";
+  }
   // For error messages: where the work files are, if they are kept.
   std::string where() const { return options_.keep_folder.empty() ? "" : "; work files in " + folder_; }
   const std::string& script() const { return script_; }
@@ -129,6 +149,7 @@ class Runner {
   const QuadrangulateOptions& options_;
   QuadrangulateReport& report_;
   std::string folder_;
+  std::string subfolder_;
   mutable std::atomic<int> started_{0};
   std::string script_ = "#!/bin/sh\n# The stages ssq-quadrangulate ran, in order; each can be re-run on its own.\nset -e\n";
 };
@@ -142,13 +163,33 @@ struct Attempt {
   long defects = 0;                // flipped faces + inverted corners
   double hausdorff = 0;            // relative to the bounding-box diagonal
   bool on_target = false;          // quads within ±15 % of the target
-  bool faithful() const { return hausdorff <= kFaithfulHausdorff; }
+  // Closeness to the input in steps of a factor kRemotenessStep: 0 within
+  // kFaithfulHausdorff, 1 within twice that, 2 within 4 times, ... Candidates
+  // a step or more closer win; those alike in closeness are told apart by the
+  // other criteria (spot: a bijective parameterization's quads at 1.54 %
+  // have an angle σ of 6.3°, a folded one's at 1.46 % of 11.8°).
+  int remoteness() const {
+    return hausdorff <= kFaithfulHausdorff
+               ? 0
+               : 1 + static_cast<int>(std::floor(std::log(hausdorff / kFaithfulHausdorff) / std::log(kRemotenessStep)));
+  }
+  bool faithful() const { return remoteness() == 0; }
   // Good enough to stop trying the others.
   bool final() const { return failed_checks == 0 && faithful() && on_target; }
+  // Good enough not to try layouts of smaller patches.
+  bool acceptable() const { return failed_checks == 0 && hausdorff <= kAcceptableHausdorff && on_target; }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !faithful(), !on_target, !bijective, defects, hausdorff) <
-           std::make_tuple(other.failed_checks, !other.faithful(), !other.on_target, !other.bijective, other.defects,
+    return std::make_tuple(failed_checks, remoteness(), !on_target, !bijective, defects, hausdorff) <
+           std::make_tuple(other.failed_checks, other.remoteness(), !other.on_target, !other.bijective, other.defects,
                            other.hausdorff);
+  }
+  // Across layouts: one of smaller patches replaces the preferred one only for
+  // what that lacks (validity, a step of closeness, the target, fewer
+  // defects), not for a distance smaller within the step, which smaller
+  // patches pay for in irregular nodes and angles.
+  bool improves_on(const Attempt& other) const {
+    return std::make_tuple(failed_checks, remoteness(), !on_target, defects) <
+           std::make_tuple(other.failed_checks, other.remoteness(), !other.on_target, other.defects);
   }
 };
 
@@ -264,6 +305,116 @@ BandSearch band_search(Runner& run, const std::string& input, int n, int target_
   return band;
 }
 
+// One layout (§3.2, §5.4): the band for `density` d × d quads per patch, the
+// pairs nearest it, the complexes ranked, and the best of their relaxed candidates.
+struct Layout {
+  std::optional<Attempt> best;  // none: no candidate could be relaxed and remeshed
+  int target_patches = 0;
+  std::size_t tried = 0;
+  double eigenvalue = 0;          // the band's choice (mass-adjusted)
+  bool repeats_previous = false;  // the band chose `previous_eigenvalue` again: nothing else was run
+};
+
+// A layout whose band choice is `previous_eigenvalue` (the band search reaches
+// no higher frequency, as on the dragon at 5 × 5 and 3 × 3) stops after the band search.
+Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
+                     int surface_vertices, const std::string& input, int target_faces, int density,
+                     std::optional<double> previous_eigenvalue) {
+  // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
+  BandSearch band = band_search(run, surface, surface_vertices, target_faces, density,
+                                  options.coarse_vertices, options.band_pairs, options.threads);
+  // The lowest 80 pairs may not reach the patch count a large target asks for
+  // (a 35k-vertex bunny at d = 8 wants ~330 patches, pair 80 gives ~110): too
+  // low a frequency leaves thin features such as ears without a node, and the
+  // harmonic charts squeeze them away. Patches grow about linearly with the
+  // index (Weyl), so one more search with proportionally more pairs, on an
+  // approximation keeping the pairs-to-vertices ratio of the first one.
+  const int reached = band.table["choice"]["patches"].get<int>();
+  const int wanted = band.table["choice"]["target_patches"].get<int>();
+  if (reached < kBandShortfall * wanted && band.pairs == options.band_pairs && band.pairs < kMaxBandPairs) {
+    const int top = band.table["choice"]["index"].get<int>();
+    const int pairs = std::min(kMaxBandPairs, static_cast<int>(std::ceil(1.2 * top * wanted / std::max(1, reached))) + 1);
+    if (pairs > band.pairs) {
+      const int coarse = std::max(options.coarse_vertices,
+                                  static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
+      band = band_search(run, surface, surface_vertices, target_faces, density, coarse, pairs, options.threads);
+    }
+  }
+  Layout layout;
+  layout.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
+  layout.eigenvalue = band.table["choice"]["mass_adjusted_eigenvalue"].get<double>();
+  if (previous_eigenvalue && *previous_eigenvalue == layout.eigenvalue) {
+    layout.repeats_previous = true;
+    return layout;
+  }
+
+  // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
+  std::string eigs = run.file("coarse.eigs.json");
+  std::vector<std::string> candidates;
+  if (band.multiresolution) {
+    eigs = run.file("eigs.json");
+    run.stage("Laplacian", "ssq-laplace", {surface, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
+    run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
+              {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k",
+               std::to_string(std::min(options.fine_pairs, surface_vertices - 1)),
+               "--sigma", to_text(layout.eigenvalue), "-o", eigs});
+  } else {
+    // The band was computed on this very mesh: the candidates are the rows around the choice.
+    const int chosen = band.table["choice"]["index"].get<int>();
+    const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band.pairs - options.fine_pairs));
+    std::string list;
+    for (int i = first; i < std::min(band.pairs, first + options.fine_pairs); ++i)
+      list += (list.empty() ? "" : ",") + std::to_string(i);
+    candidates = {"--vectors", list};
+  }
+
+  // §5.4: rank primal and quasi-dual complexes by distortion after one relaxation step.
+  std::vector<std::string> select_args = {surface, eigs, "--target-patches", std::to_string(layout.target_patches),
+                                          "--winner", run.file("complex.json"), "-o", run.file("select.json"),
+                                          "--threads", std::to_string(options.threads)};
+  select_args.insert(select_args.end(), candidates.begin(), candidates.end());
+  run.stage("select the base complex", "ssq-select", select_args);
+  const io::Json selection = io::read_document(run.file("select.json"), "select");
+
+  // The winner's relaxation may still leave defects (merged paths, a fold):
+  // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
+  // it, is relaxed (best effort), remeshed into the work folder and measured;
+  // the first valid quad mesh within 1 % Hausdorff distance of the input and
+  // ±15 % of the face target wins, else the one failing fewest checks, within
+  // that distance if any, on target if any, from a bijective parameterization
+  // if any, with the fewest flipped faces and inverted corners, then the
+  // closest (the earlier candidate on a tie). Candidates run a batch
+  // of --threads at a time; the choice is made in ranking order, so it does
+  // not depend on the batch size.
+  const io::Json& ranking = selection["ranking"];
+  std::vector<std::size_t> relaxed;
+  for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
+    if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
+  const CandidateContext context{surface, input, eigs, fs::path(options.output).extension().string(), target_faces,
+                                 options.threads};
+  const std::size_t batch = util::thread_count(options.threads);
+  std::optional<Attempt>& best = layout.best;
+  for (std::size_t first = 0; first < relaxed.size() && !(best && best->final()); first += batch) {
+    const std::size_t count = std::min(batch, relaxed.size() - first);
+    std::vector<CandidateRun> runs(count);
+    std::vector<std::thread> workers;
+    for (std::size_t i = 0; i < count; ++i)
+      workers.emplace_back([&, i] {
+        const std::size_t r = relaxed[first + i];
+        runs[i] = evaluate_candidate(run, context, ranking[r], r, static_cast<int>(first + i + 1));
+      });
+    for (auto& w : workers) w.join();
+    for (const CandidateRun& c : runs) {
+      for (const StageRun& stage : c.stages) run.record(stage);
+      if (best && best->final()) continue;  // later ones of the batch ran, but the choice is made
+      if (c.error) std::rethrow_exception(c.error);
+      ++layout.tried;
+      if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;
+    }
+  }
+  return layout;
+}
+
 // The result measured against the input (its verdict is the report's) and
 // copied to the output; with --require-valid an invalid one is refused,
 // `refusal` followed by the first failed check.
@@ -298,99 +449,44 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
               {input, "--max-edge", to_text(long_edge), "-o", surface});
     surface_vertices = io::load_mesh(surface).num_vertices();
   }
-  // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
-  BandSearch band = band_search(run, surface, surface_vertices, report.target_faces, options.preferred_density,
-                                  options.coarse_vertices, options.band_pairs, options.threads);
-  // The lowest 80 pairs may not reach the patch count a large target asks for
-  // (a 35k-vertex bunny at d = 8 wants ~330 patches, pair 80 gives ~110): too
-  // low a frequency leaves thin features such as ears without a node, and the
-  // harmonic charts squeeze them away. Patches grow about linearly with the
-  // index (Weyl), so one more search with proportionally more pairs, on an
-  // approximation keeping the pairs-to-vertices ratio of the first one.
-  const int reached = band.table["choice"]["patches"].get<int>();
-  const int wanted = band.table["choice"]["target_patches"].get<int>();
-  if (reached < kBandShortfall * wanted && band.pairs == options.band_pairs && band.pairs < kMaxBandPairs) {
-    const int top = band.table["choice"]["index"].get<int>();
-    const int pairs = std::min(kMaxBandPairs, static_cast<int>(std::ceil(1.2 * top * wanted / std::max(1, reached))) + 1);
-    if (pairs > band.pairs) {
-      const int coarse = std::max(options.coarse_vertices,
-                                  static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
-      band = band_search(run, surface, surface_vertices, report.target_faces, options.preferred_density, coarse, pairs, options.threads);
-    }
-  }
-  report.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
-
-  // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
-  std::string eigs = run.file("coarse.eigs.json");
-  std::vector<std::string> candidates;
-  if (band.multiresolution) {
-    eigs = run.file("eigs.json");
-    run.stage("Laplacian", "ssq-laplace", {surface, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
-    run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
-              {run.file("L.mtx"), "--mass", run.file("M.mtx"), "-k",
-               std::to_string(std::min(options.fine_pairs, surface_vertices - 1)),
-               "--sigma", to_text(band.table["choice"]["mass_adjusted_eigenvalue"].get<double>()), "-o", eigs});
-  } else {
-    // The band was computed on this very mesh: the candidates are the rows around the choice.
-    const int chosen = band.table["choice"]["index"].get<int>();
-    const int first = std::max(1, std::min(chosen - options.fine_pairs / 2, band.pairs - options.fine_pairs));
-    std::string list;
-    for (int i = first; i < std::min(band.pairs, first + options.fine_pairs); ++i)
-      list += (list.empty() ? "" : ",") + std::to_string(i);
-    candidates = {"--vectors", list};
-  }
-
-  // §5.4: rank primal and quasi-dual complexes by distortion after one relaxation step.
-  std::vector<std::string> select_args = {surface, eigs, "--target-patches", std::to_string(report.target_patches),
-                                          "--winner", run.file("complex.json"), "-o", run.file("select.json"),
-                                          "--threads", std::to_string(options.threads)};
-  select_args.insert(select_args.end(), candidates.begin(), candidates.end());
-  run.stage("select the base complex", "ssq-select", select_args);
-  const io::Json selection = io::read_document(run.file("select.json"), "select");
-
-  // The winner's relaxation may still leave defects (merged paths, a fold):
-  // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
-  // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh within 1 % Hausdorff distance of the input and
-  // ±15 % of the face target wins, else the one failing fewest checks, within
-  // that distance if any, on target if any, from a bijective parameterization
-  // if any, with the fewest flipped faces and inverted corners, then the
-  // closest (the earlier candidate on a tie). Candidates run a batch
-  // of --threads at a time; the choice is made in ranking order, so it does
-  // not depend on the batch size.
-  const io::Json& ranking = selection["ranking"];
-  std::vector<std::size_t> relaxed;
-  for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
-    if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
-  const CandidateContext context{surface, input, eigs, fs::path(options.output).extension().string(), report.target_faces,
-                                 options.threads};
-  const std::size_t batch = util::thread_count(options.threads);
+  // Layouts of smaller patches when no candidate of the preferred one is
+  // valid, within 2 % of the input and on target: too few patches leave
+  // protrusions such as a bunny's ears without a node, and their charts
+  // squeeze them into a few quads (the bunny at 8,000 quads: Hausdorff 17.6 %).
   std::optional<Attempt> best;
   std::size_t tried = 0;
-  for (std::size_t first = 0; first < relaxed.size() && !(best && best->final()); first += batch) {
-    const std::size_t count = std::min(batch, relaxed.size() - first);
-    std::vector<CandidateRun> runs(count);
-    std::vector<std::thread> workers;
-    for (std::size_t i = 0; i < count; ++i)
-      workers.emplace_back([&, i] {
-        const std::size_t r = relaxed[first + i];
-        runs[i] = evaluate_candidate(run, context, ranking[r], r, static_cast<int>(first + i + 1));
-      });
-    for (auto& w : workers) w.join();
-    for (const CandidateRun& c : runs) {
-      for (const StageRun& stage : c.stages) run.record(stage);
-      if (best && best->final()) continue;  // later ones of the batch ran, but the choice is made
-      if (c.error) std::rethrow_exception(c.error);
-      ++tried;
-      if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;
+  const std::vector<int> densities = layout_densities(options.preferred_density, options.smaller_layouts);
+  std::optional<double> previous_eigenvalue;
+  for (std::size_t k = 0; k < densities.size() && !(best && best->acceptable()); ++k) {
+    if (k > 0) {
+      log::info("no candidate at " + std::to_string(densities[k - 1]) + "×" + std::to_string(densities[k - 1]) +
+                " quads per patch is valid, within 2 % of the input and on target: trying " +
+                std::to_string(densities[k]) + "×" + std::to_string(densities[k]));
+      run.enter_subfolder("layout." + std::to_string(densities[k]));
+    }
+    Layout layout = search_layout(run, options, surface, surface_vertices, input, report.target_faces, densities[k],
+                                  previous_eigenvalue);
+    if (layout.repeats_previous) {
+      log::info("the band search reaches no higher frequency: no layout of smaller patches");
+      break;
+    }
+    previous_eigenvalue = layout.eigenvalue;
+    tried += layout.tried;
+    if (layout.best && (!best || layout.best->improves_on(*best))) {
+      best = layout.best;
+      report.target_patches = layout.target_patches;
+      report.density = densities[k];
+    } else if (k == 0) {
+      report.target_patches = layout.target_patches;
     }
   }
+  run.enter_subfolder("");
   if (!best)
     throw StageFailed("no candidate could be relaxed and remeshed (ssq-relax exited with status 1, or ssq-remesh with " +
                           std::to_string(kExitDataError) + ", on each of " + std::to_string(tried) + ")" + run.where(),
                       1);
   report.choice = best->candidate;
-  const std::string quads = run.file("quads" + context.extension);
+  const std::string quads = run.file("quads" + fs::path(options.output).extension().string());
   // The candidate's quads are already repaired and fitted: only fairing is left.
   run.stage("fair the choice", "ssq-fair",
             {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
@@ -425,7 +521,8 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
     const int target = std::max(kLeastComponentFaces, static_cast<int>(std::lround(report.target_faces *
                                                                                    components[i].area / total_area)));
     std::vector<std::string> args = {part, "-o", quads, "--target-faces", std::to_string(target), "--keep",
-                                     run.file(name), "--density", std::to_string(options.preferred_density),
+                                     run.file(name), "--density", std::to_string(options.preferred_density), "--smaller-layouts",
+                                     std::to_string(options.smaller_layouts),
                                      "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
                                      "--candidates", std::to_string(options.fine_pairs), "--threads",
                                      std::to_string(options.threads)};
@@ -453,6 +550,13 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
 }
 
 }  // namespace
+
+std::vector<int> layout_densities(int preferred, int smaller_layouts) {
+  std::vector<int> densities = {preferred};
+  while (static_cast<int>(densities.size()) <= smaller_layouts && densities.back() > 2)
+    densities.push_back(std::max(2, static_cast<int>(std::lround(kSmallerDensity * densities.back()))));
+  return densities;
+}
 
 int default_target_faces(int input_vertices) {
   return std::max(64, static_cast<int>(std::lround(0.6 * input_vertices)));
@@ -512,6 +616,7 @@ io::Json to_json(const QuadrangulateReport& report) {
   io::Json document = io::document_header("pipeline", 1, "ssq-quadrangulate", io::Json::object());
   document["target_faces"] = report.target_faces;
   document["target_patches"] = report.target_patches;
+  if (report.density) document["density"] = report.density;
   document["winner"] = report.choice;
   document["stages"] = stages;
   document["work_folder"] = report.work_folder;

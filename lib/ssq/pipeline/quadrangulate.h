@@ -34,6 +34,10 @@ struct QuadrangulateOptions {
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
   int threads = 0;                     // for ssq-select and ssq-quality, and candidates relaxed at once; 0: all cores
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
+  // Layouts of smaller patches (layout_densities) tried when no candidate of
+  // the previous one is valid, within 2 % Hausdorff distance of the input and
+  // within ±15 % of the target.
+  int smaller_layouts = 2;
   Bisection bisection = Bisection::Automatic;
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
@@ -50,6 +54,7 @@ struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
   int target_patches = 0;
+  int density = 0;  // the d × d of the chosen layout (0: none chosen, or an assembly)
   io::Json choice;  // the winning candidate of ssq-select (of the largest component's, for an assembly)
   io::Json components;  // for an assembly: per connected component, its target, work folder, winner and verdict
   std::string work_folder;
@@ -70,6 +75,11 @@ class StageFailed : public Error {
 // The face target when none is given: 0.6 × the input's vertices (a closed
 // quad mesh has about as many faces as vertices), at least 64.
 int default_target_faces(int input_vertices);
+
+// The d of each layout tried in turn: `preferred`, then up to
+// `smaller_layouts` more, each 0.62 times the previous d (rounded), down to 2
+// (8 → 8, 5, 3).
+std::vector<int> layout_densities(int preferred, int smaller_layouts);
 
 // \throw StageFailed with the failing stage's exit status and its name,
 // InputError for an unusable input mesh, IoError for the work folder.

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Checks of ssq-quadrangulate's choice among the candidates of a kept work folder.
+
+usage: driver_choice.py FOLDER
+
+Each candidate K of a layout left param.K.json and, if it was remeshed,
+quality.K.json, in FOLDER (the first layout) or FOLDER/layout.D/. The choice
+is the candidate whose parameterization param.json is. Asserts, for valid
+candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
+ - none is a step of remoteness closer to the input than the choice
+   (steps of a factor 2 from 1 % of the bounding-box diagonal);
+ - unless the choice ended the search (valid, within 1 %, on target: the
+   rest of its batch ran but was not considered), none of the choice's own
+   layout in the same step, on target if the choice is and from a bijective
+   parameterization if the choice's is, is closer to the input than the
+   choice was before its final fairing.
+"""
+import glob
+import json
+import math
+import os
+import sys
+
+
+def remoteness(quality):
+    h = quality["distance"]["hausdorff_relative"]
+    return 0 if h <= 0.01 else 1 + math.floor(math.log(h / 0.01) / math.log(2))
+
+
+def main(folder):
+    target = json.load(open(os.path.join(folder, "pipeline.json")))["target_faces"]
+    chosen = open(os.path.join(folder, "param.json")).read()
+    candidates = []
+    for param in sorted(glob.glob(folder + "/param.[0-9]*.json") + glob.glob(folder + "/layout.*/param.[0-9]*.json")):
+        quality_file = param.replace("param.", "quality.")
+        if not os.path.exists(quality_file):
+            continue  # not remeshed: a patch relaxed away to no triangle of its own
+        p, q = json.load(open(param)), json.load(open(quality_file))
+        candidates.append({
+            "file": param,
+            "layout": os.path.dirname(param),
+            "valid": q["valid"],
+            "remoteness": remoteness(q),
+            "hausdorff": q["distance"]["hausdorff_relative"],
+            "on_target": abs(q["quad"]["quads"] - target) <= 0.15 * target,
+            "bijective": p["distortion"]["flipped_triangles"] == 0 and p["merged_edges"] == 0 and p["chart_defects"] == 0,
+            "chosen": open(param).read() == chosen,
+        })
+    choice = next((c for c in candidates if c["chosen"]), None)
+    if choice is None:
+        sys.exit("param.json is none of the candidates' parameterizations")
+    for c in candidates:
+        if not c["valid"]:
+            continue
+        if c["remoteness"] < choice["remoteness"]:
+            sys.exit(f"{c['file']} is valid and a step closer to the input than the choice {choice['file']}")
+        final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"]
+        alike = (not final and c["layout"] == choice["layout"] and c["remoteness"] == choice["remoteness"] and
+                 (c["on_target"] or not choice["on_target"]) and (c["bijective"] or not choice["bijective"]))
+        if alike and c["hausdorff"] < choice["hausdorff"]:
+            sys.exit(f"{c['file']} is valid, ranks as high and is closer to the input than the choice {choice['file']}")
+    print(f"choice {choice['file']}: remoteness {choice['remoteness']}, Hausdorff {choice['hausdorff']:.4f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

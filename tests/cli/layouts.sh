@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Layouts of smaller patches: at a coarse target too few patches leave a
+# protrusion inside one patch, whose chart squeezes it into a few quads far
+# from the input. The bundled spot at 700 quads: with --smaller-layouts 0 the
+# result is valid but a leg is cut (3 % of the diagonal away); by default
+# the driver goes on to 5 x 5 quads per patch, in a folder of its own, whose
+# valid result within 2 % ends the search before 3 x 3. The
+# choice is never farther from the input, by a step of remoteness, than any
+# valid candidate of any layout, and a search that ends at the first layout
+# makes no other.
+source "$(dirname "$0")/lib.sh"
+
+spot="$SSQ_SOURCE/tests/data/spot.obj"
+ssq-quadrangulate -q "$spot" -o one.obj --target-faces 700 --smaller-layouts 0 --keep one 2>/dev/null ||
+  fail "ssq-quadrangulate --smaller-layouts 0 failed"
+ssq-quadrangulate -q "$spot" -o all.obj --target-faces 700 --keep all 2>/dev/null || fail "ssq-quadrangulate failed"
+! ls -d one/layout.* >/dev/null 2>&1 || fail "--smaller-layouts 0 tried another layout"
+[ "$(jq .density one/pipeline.json)" = 8 ] || fail "--smaller-layouts 0: density $(jq .density one/pipeline.json)"
+[ -d all/layout.5 ] || fail "the smaller layout was not tried: $(ls all)"
+[ ! -e all/layout.3 ] || fail "3 x 3 was tried after an acceptable result at 5 x 5"
+jq -e '.valid and .distance.hausdorff_relative > 0.02' one/quality.json >/dev/null ||
+  fail "the first layout alone: $(jq -c '[.valid, .distance.hausdorff_relative]' one/quality.json)"
+jq -e '.valid and .distance.hausdorff_relative <= 0.02' all/quality.json >/dev/null ||
+  fail "with smaller layouts: $(jq -c '[.valid, .distance.hausdorff_relative]' all/quality.json)"
+density=$(jq .density all/pipeline.json)
+[ "$density" = 5 ] || fail "pipeline.json records density $density"
+faces=$(grep -c '^f ' all.obj)
+python3 -c "import sys; sys.exit(0 if abs($faces - 700) <= 105 else 1)" || fail "$faces faces for a target of 700"
+
+# The choice is never a step farther from the input than any valid candidate of any layout.
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" all >/dev/null || fail "the choice among the layouts' candidates"
+
+# A search that ends at its first layout (valid, within 2 %, on target) tries no other.
+make_ellipsoid ellipsoid.obj
+ssq-quadrangulate -q ellipsoid.obj -o e.obj --target-faces 600 --keep e 2>/dev/null || fail "ssq-quadrangulate failed"
+jq -e '.valid and .distance.hausdorff_relative <= 0.01' e/quality.json >/dev/null || fail "ellipsoid: not within 1 %"
+! ls -d e/layout.* >/dev/null 2>&1 || fail "the ellipsoid's search went on after a final result"
+# commands.sh re-runs every layout to the same bytes.
+cp all.obj first.obj
+sh all/commands.sh 2>/dev/null || fail "commands.sh failed"
+cmp -s first.obj all.obj || fail "commands.sh did not reproduce the quad mesh"
+expect_status 2 ssq-quadrangulate "$spot" -o x.obj --smaller-layouts 5
+no_leftovers
+echo "layouts: first $(jq .distance.hausdorff_relative one/quality.json), chosen $(jq .distance.hausdorff_relative all/quality.json) at density $density"
