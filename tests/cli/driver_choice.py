@@ -7,13 +7,15 @@ Each candidate K of a layout left param.K.json and, if it was remeshed,
 quality.K.json, in FOLDER (the first layout) or FOLDER/layout.D/. The choice
 is the candidate whose parameterization param.json is. Asserts, for valid
 candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
- - none is a step of remoteness closer to the input than the choice
-   (steps of a factor 2 from 1 % of the bounding-box diagonal);
+ - none is within 2 % of the bounding-box diagonal of the input when the
+   choice is not, within ±15 % of the face target when the choice is not,
+   or else a step of remoteness closer to the input than the choice (steps
+   of a factor 2 from 1 %);
  - unless the choice ended the search (valid, within 1 %, on target: the
    rest of its batch ran but was not considered), none of the choice's own
-   layout in the same step, on target if the choice is and from a bijective
-   parameterization if the choice's is, is closer to the input than the
-   choice was before its final fairing.
+   layout that ranks the same so far, from a bijective parameterization if
+   the choice's is, is closer to the input than the choice was before its
+   final fairing.
 """
 import glob
 import json
@@ -25,6 +27,10 @@ import sys
 def remoteness(quality):
     h = quality["distance"]["hausdorff_relative"]
     return 0 if h <= 0.01 else 1 + math.floor(math.log(h / 0.01) / math.log(2))
+
+
+def rank(candidate):
+    return (candidate["hausdorff"] > 0.02, not candidate["on_target"], candidate["remoteness"])
 
 
 def main(folder):
@@ -52,11 +58,11 @@ def main(folder):
     for c in candidates:
         if not c["valid"]:
             continue
-        if c["remoteness"] < choice["remoteness"]:
-            sys.exit(f"{c['file']} is valid and a step closer to the input than the choice {choice['file']}")
+        if rank(c) < rank(choice):
+            sys.exit(f"{c['file']} is valid and within 2 %, on target or a step closer to the input than the choice {choice['file']}")
         final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"]
-        alike = (not final and c["layout"] == choice["layout"] and c["remoteness"] == choice["remoteness"] and
-                 (c["on_target"] or not choice["on_target"]) and (c["bijective"] or not choice["bijective"]))
+        alike = (not final and c["layout"] == choice["layout"] and rank(c) == rank(choice) and
+                 (c["bijective"] or not choice["bijective"]))
         if alike and c["hausdorff"] < choice["hausdorff"]:
             sys.exit(f"{c['file']} is valid, ranks as high and is closer to the input than the choice {choice['file']}")
     print(f"choice {choice['file']}: remoteness {choice['remoteness']}, Hausdorff {choice['hausdorff']:.4f}")

@@ -174,22 +174,25 @@ struct Attempt {
                : 1 + static_cast<int>(std::floor(std::log(hausdorff / kFaithfulHausdorff) / std::log(kRemotenessStep)));
   }
   bool faithful() const { return remoteness() == 0; }
+  // Farther than this, a protrusion is cut: that weighs more than the face target
+  // (the bunny at 3,000 quads: 3,024 quads 23 % away, or 2,538 quads within 0.7 %).
+  bool near() const { return hausdorff <= kAcceptableHausdorff; }
   // Good enough to stop trying the others.
   bool final() const { return failed_checks == 0 && faithful() && on_target; }
   // Good enough not to try layouts of smaller patches.
-  bool acceptable() const { return failed_checks == 0 && hausdorff <= kAcceptableHausdorff && on_target; }
+  bool acceptable() const { return failed_checks == 0 && near() && on_target; }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, remoteness(), !on_target, !bijective, defects, hausdorff) <
-           std::make_tuple(other.failed_checks, other.remoteness(), !other.on_target, !other.bijective, other.defects,
-                           other.hausdorff);
+    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), !bijective, defects, hausdorff) <
+           std::make_tuple(other.failed_checks, !other.near(), !other.on_target, other.remoteness(), !other.bijective,
+                           other.defects, other.hausdorff);
   }
   // Across layouts: one of smaller patches replaces the preferred one only for
-  // what that lacks (validity, a step of closeness, the target, fewer
-  // defects), not for a distance smaller within the step, which smaller
+  // what that lacks (validity, nearness, the target, a step of closeness,
+  // fewer defects), not for a distance smaller within the step, which smaller
   // patches pay for in irregular nodes and angles.
   bool improves_on(const Attempt& other) const {
-    return std::make_tuple(failed_checks, remoteness(), !on_target, defects) <
-           std::make_tuple(other.failed_checks, other.remoteness(), !other.on_target, other.defects);
+    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), defects) <
+           std::make_tuple(other.failed_checks, !other.near(), !other.on_target, other.remoteness(), other.defects);
   }
 };
 
@@ -381,9 +384,9 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // it, is relaxed (best effort), remeshed into the work folder and measured;
   // the first valid quad mesh within 1 % Hausdorff distance of the input and
   // ±15 % of the face target wins, else the one failing fewest checks, within
-  // that distance if any, on target if any, from a bijective parameterization
-  // if any, with the fewest flipped faces and inverted corners, then the
-  // closest (the earlier candidate on a tie). Candidates run a batch
+  // 2 % if any, on target if any, closest by steps (Attempt::remoteness), from a bijective
+  // parameterization if any, with the fewest flipped faces and inverted
+  // corners, then the closest (the earlier candidate on a tie). Candidates run a batch
   // of --threads at a time; the choice is made in ranking order, so it does
   // not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
