@@ -34,16 +34,16 @@ constexpr std::size_t kRelaxationAttempts = 8;
 // bounding-box diagonal) ends the search; a valid one that cuts across thin
 // features (a quad spanning a leg's tip is as valid as any) does not.
 constexpr double kFaithfulHausdorff = 0.01;
-// Short of it, closeness counts in steps of this factor (Attempt::remoteness).
+// ... and so must a face count within this fraction of the target (with d × d
+// quads per patch, the face count moves in steps of (2d + 1) per patch).
+constexpr double kTargetTolerance = 0.15;
+// Short of kFaithfulHausdorff, closeness counts in steps of this factor (Attempt::remoteness).
 constexpr double kRemotenessStep = 2;
 // Layouts of smaller patches are tried unless a valid result on target is
 // this close: they cost irregular nodes (spot at 3 × 3 quads per patch: 62
 // extraordinary vertices instead of 10, for a Hausdorff distance of 0.72 %
 // instead of 1.49 %), worth it where a protrusion is cut, not for that.
 constexpr double kAcceptableHausdorff = 0.02;
-// ... and so must a face count within this fraction of the target (with d × d
-// quads per patch, the face count moves in steps of (2d + 1) per patch).
-constexpr double kTargetTolerance = 0.15;
 // A band search whose best complex has fewer than this fraction of the target
 // patches is repeated with more pairs, up to kMaxBandPairs.
 constexpr double kBandShortfall = 0.85;
@@ -384,11 +384,11 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // it, is relaxed (best effort), remeshed into the work folder and measured;
   // the first valid quad mesh within 1 % Hausdorff distance of the input and
   // ±15 % of the face target wins, else the one failing fewest checks, within
-  // 2 % if any, on target if any, closest by steps (Attempt::remoteness), from a bijective
-  // parameterization if any, with the fewest flipped faces and inverted
-  // corners, then the closest (the earlier candidate on a tie). Candidates run a batch
-  // of --threads at a time; the choice is made in ranking order, so it does
-  // not depend on the batch size.
+  // 2 % if any, on target if any, closest by steps (Attempt::remoteness),
+  // from a bijective parameterization if any, with the fewest flipped faces
+  // and inverted corners, then the closest (the earlier candidate on a tie).
+  // Candidates run a batch of --threads at a time; the choice is made in
+  // ranking order, so it does not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
   std::vector<std::size_t> relaxed;
   for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
