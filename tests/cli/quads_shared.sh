@@ -5,14 +5,50 @@
 # and the remesh must be a valid quad mesh of the input's topology (all quads,
 # watertight, manifold, oriented, genus and components kept) whose
 # extraordinary vertices are exactly the complex's irregular nodes, with a
-# mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on these
-# meshes yet for this fixed eigenvector; see bench/results/relax.md.) Then the
+# mean angle within 1.5 degrees of 90. (Flip-freedom is not reached on every
+# shared mesh for this fixed eigenvector; see bench/results/relax-sweep.md.)
+# At eigenvector 60, in the paper's range of most desirable complexes (40-80,
+# §3.1), the same and flip-freedom too. Then the
 # driver with its defaults: a valid quad mesh (flip-free too) within ±15 % of
 # the default face target, whose fairing lowers angle sigma at the same
 # Hausdorff distance. Refinement (§5.2.3) must never make the relaxation
 # worse and must help on some of these complexes.
 source "$(dirname "$0")/lib.sh"
 need_shared
+
+# check_remesh MESH NAME KIND PARAM topology|valid: remesh at 8x8 and check it.
+check_remesh() {
+  local mesh=$1 name=$2 kind=$3 param=$4 required=$5
+  ssq-remesh -q "$mesh" "$param" -d 8 -o quad.obj
+  ssq-quality "$mesh" quad.obj --json >quality.json
+  python3 - "$name" "$kind" "$param" "$required" <<'PY' || fail "$name $kind: quad mesh checks failed"
+import json, sys
+name, kind, param, required = sys.argv[1:]
+q = json.load(open("quality.json"))
+p = json.load(open(param))
+corners = {}
+for patch in p["complex"]["patches"]:
+  for n in patch["nodes"]:
+    corners[n] = corners.get(n, 0) + 1
+irregular = sum(1 for k in corners.values() if k != 4)
+c = q["checks"]
+problems = [k for k in ("all_quads", "watertight", "manifold", "oriented", "topology_preserved") if not c[k]]
+if required == "valid" and not q["valid"]:
+  problems.append("not valid: %d flipped faces, %d inverted corners" % (q["flipped_faces"], q["jacobian"]["inverted_corners"]))
+if p["chart_defects"]:
+  problems.append("%d chart defects" % p["chart_defects"])
+if q["valence"]["extraordinary"] != irregular:
+  problems.append("%d extraordinary vertices, %d irregular nodes" % (q["valence"]["extraordinary"], irregular))
+if abs(q["angles"]["mean"] - 90) > 1.5:
+  problems.append("angle mean %.2f" % q["angles"]["mean"])
+print("%s %s: %d patches, angle %.2f +- %.2f, %d flipped triangles in the charts, Hausdorff %.4f" % (
+  name, kind, len(p["complex"]["patches"]), q["angles"]["mean"], q["angles"]["sigma"],
+  p["distortion"]["flipped_triangles"], q["distance"]["hausdorff_relative"]))
+for x in problems:
+  print("%s %s: %s" % (name, kind, x))
+sys.exit(1 if problems else 0)
+PY
+}
 
 for name in spot bob fandisk; do
   mesh=$SSQ_SHARED/meshes/$name.obj
@@ -33,33 +69,7 @@ key = lambda p: (p["relaxed_distortion"]["flipped_triangles"], p["merged_edges"]
 kept = sum(i["refinements"] for i in r["iterations"])
 print(json.dumps({"run": sys.argv[1], "unrefined": key(u), "refined": key(r), "kept": kept}))
 PY
-    ssq-remesh -q "$mesh" "$name.$kind.param.json" -d 8 -o quad.obj
-    ssq-quality "$mesh" quad.obj --json >quality.json
-    python3 - "$name" "$kind" <<'PY' || fail "$name $kind: quad mesh checks failed"
-import json, sys
-name, kind = sys.argv[1:]
-q = json.load(open("quality.json"))
-p = json.load(open(name + "." + kind + ".param.json"))
-corners = {}
-for patch in p["complex"]["patches"]:
-    for n in patch["nodes"]:
-        corners[n] = corners.get(n, 0) + 1
-irregular = sum(1 for k in corners.values() if k != 4)
-c = q["checks"]
-problems = [k for k in ("all_quads", "watertight", "manifold", "oriented", "topology_preserved") if not c[k]]
-if p["chart_defects"]:
-    problems.append("%d chart defects" % p["chart_defects"])
-if q["valence"]["extraordinary"] != irregular:
-    problems.append("%d extraordinary vertices, %d irregular nodes" % (q["valence"]["extraordinary"], irregular))
-if abs(q["angles"]["mean"] - 90) > 1.5:
-    problems.append("angle mean %.2f" % q["angles"]["mean"])
-print("%s %s: %d patches, angle %.2f +- %.2f, %d flipped triangles in the charts, Hausdorff %.4f" % (
-    name, kind, len(p["complex"]["patches"]), q["angles"]["mean"], q["angles"]["sigma"],
-    p["distortion"]["flipped_triangles"], q["distance"]["hausdorff_relative"]))
-for x in problems:
-    print("%s %s: %s" % (name, kind, x))
-sys.exit(1 if problems else 0)
-PY
+    check_remesh "$mesh" "$name" "$kind" "$name.$kind.param.json" topology
   done
 done
 # Refinement by anti-cancellation (§5.2.3) is kept only when it helps: never
@@ -73,6 +83,19 @@ worse = [r for r in runs if r["refined"] > r["unrefined"]]
 better = [r for r in runs if r["refined"] < r["unrefined"]]
 raise SystemExit(1 if worse or not better or len(runs) != 6 else 0)
 PY
+# Eigenvector 60: valid, flip-free included.
+for name in spot bob fandisk; do
+  mesh=$SSQ_SHARED/meshes/$name.obj
+  ssq-laplace -q "$mesh" --mass M.mtx -o L.mtx
+  ssq-eigs -q L.mtx --mass M.mtx -k 62 -o E.json
+  ssq-msc -q "$mesh" E.json --vector 59 -o p.json
+  ssq-dual -q "$mesh" p.json -o d.json
+  for kind in p d; do
+    ssq-relax -q "$mesh" "$kind.json" --best-effort -o "$name.$kind.60.param.json" ||
+      fail "$name $kind: ssq-relax failed at eigenvector 60"
+    check_remesh "$mesh" "$name" "$kind" "$name.$kind.60.param.json" valid
+  done
+done
 for name in spot bob fandisk; do
   mesh=$SSQ_SHARED/meshes/$name.obj
   ssq-quadrangulate -q "$mesh" -o "$name.auto.obj" --keep "$name.work" 2>driver.err ||
