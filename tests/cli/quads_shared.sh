@@ -50,12 +50,17 @@ sys.exit(1 if problems else 0)
 PY
 }
 
+# complexes MESH EIGENVECTOR: p.json and d.json, its primal and quasi-dual complex (1-based index).
+complexes() {
+  ssq-laplace -q "$1" --mass M.mtx -o L.mtx
+  ssq-eigs -q L.mtx --mass M.mtx -k $(($2 + 2)) -o E.json
+  ssq-msc -q "$1" E.json --vector $(($2 - 1)) -o p.json
+  ssq-dual -q "$1" p.json -o d.json
+}
+
 for name in spot bob fandisk; do
   mesh=$SSQ_SHARED/meshes/$name.obj
-  ssq-laplace -q "$mesh" --mass M.mtx -o L.mtx
-  ssq-eigs -q L.mtx --mass M.mtx -k 34 -o E.json
-  ssq-msc -q "$mesh" E.json --vector 31 -o p.json
-  ssq-dual -q "$mesh" p.json -o d.json
+  complexes "$mesh" 32
   for kind in p d; do
     ssq-relax "$mesh" "$kind.json" --best-effort -o "$name.$kind.param.json" 2>relax.err ||
       fail "$name $kind: ssq-relax failed: $(tail -1 relax.err)"
@@ -86,10 +91,7 @@ PY
 # Eigenvector 60: valid, flip-free included.
 for name in spot bob fandisk; do
   mesh=$SSQ_SHARED/meshes/$name.obj
-  ssq-laplace -q "$mesh" --mass M.mtx -o L.mtx
-  ssq-eigs -q L.mtx --mass M.mtx -k 62 -o E.json
-  ssq-msc -q "$mesh" E.json --vector 59 -o p.json
-  ssq-dual -q "$mesh" p.json -o d.json
+  complexes "$mesh" 60
   for kind in p d; do
     ssq-relax -q "$mesh" "$kind.json" --best-effort -o "$name.$kind.60.param.json" ||
       fail "$name $kind: ssq-relax failed at eigenvector 60"
