@@ -262,8 +262,9 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     attempt.hausdorff = attempt.quality["distance"]["hausdorff_relative"].get<double>();
     attempt.on_target = std::abs(attempt.quality["quad"]["quads"].get<double>() - context.target_faces) <=
                         kTargetTolerance * context.target_faces;
-    attempt.defects =
-        attempt.quality["flipped_faces"].get<long>() + attempt.quality["jacobian"]["inverted_corners"].get<long>();
+    attempt.defects = attempt.quality["flipped_faces"].get<long>() +
+                      attempt.quality["jacobian"]["inverted_corners"].get<long>() +
+                      attempt.quality["sides"]["degenerate_quads"].get<long>();
     out.attempt = attempt;
   } catch (...) {
     out.error = std::current_exception();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ssq/mesh/fingerprint.h"
 #include "ssq/quality/soup_fingerprint.h"
@@ -100,6 +101,7 @@ std::vector<std::string> QualityReport::failures() const {
                   std::to_string(quad.boundary_loops) + " vs " + std::to_string(input.boundary_loops) + ")");
   if (!checks.flip_free)
     out.push_back(count(flipped_faces, "flipped faces") + ", " + count(inverted_corners, "inverted corners"));
+  if (!checks.non_degenerate) out.push_back(count(degenerate_quads, "degenerate quads (a side collapsed)"));
   return out;
 }
 
@@ -195,12 +197,16 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   // ---- corner angles and scaled Jacobians of the quads
   Moments angles, jacobians;
   r.angle_histogram.assign(kAngleBins, 0);
+  r.side_ratio_min = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < quad.faces.size(); ++f) {
     const auto& face = quad.faces[f];
     bool defective = face_flipped[f];  // any face may be flipped; only quads have corners measured
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
     for (int k = 0; k < 4 && face.size() == 4; ++k) {
       const Eigen::Vector3d p = row(Q, face[k]);
       const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
+      shortest = std::min(shortest, e1.norm());
+      longest = std::max(longest, e1.norm());
       const Eigen::Vector3d cross = e1.cross(e2);
       const double angle = std::atan2(cross.norm(), e1.dot(e2)) * kDegrees;
       angles.add(angle);
@@ -210,6 +216,14 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
       jacobians.add(jacobian);
       if (jacobian <= 0) {
         ++r.inverted_corners;
+        defective = true;
+      }
+    }
+    if (face.size() == 4) {
+      const double ratio = longest > 0 ? shortest / longest : 0.0;
+      r.side_ratio_min = std::min(r.side_ratio_min, ratio);
+      if (ratio < kDegenerateSideRatio) {
+        ++r.degenerate_quads;
         defective = true;
       }
     }
@@ -277,6 +291,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   c.topology_preserved = topo.euler_characteristic == in.euler_characteristic && topo.components == in.components &&
                          topo.boundary_loops == in.boundary_loops;
   c.flip_free = r.flipped_faces == 0 && r.inverted_corners == 0;
+  c.non_degenerate = r.degenerate_quads == 0;
   progress.done();
   return r;
 }

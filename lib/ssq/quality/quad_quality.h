@@ -14,6 +14,11 @@
 
 namespace ssq::quality {
 
+// A quad whose shortest side is below this fraction of its longest is
+// degenerate: a side has collapsed, which corner angles and scaled
+// Jacobians, being scale-free, do not see.
+constexpr double kDegenerateSideRatio = 0.01;
+
 struct QualityOptions {
   // Area-uniform face samples on each of the two surfaces (see
   // sample_triangles); 0 chooses max(200000, 4 × the larger triangle count),
@@ -48,6 +53,7 @@ struct Checks {
   bool oriented = false;            // every two-sided edge is run in opposite directions
   bool topology_preserved = false;  // same χ, components and boundary loops as the input (so the same genus)
   bool flip_free = false;           // no flipped face and no corner with scaled Jacobian ≤ 0
+  bool non_degenerate = false;      // no quad with a side below kDegenerateSideRatio of its longest
 };
 
 struct QualityReport {
@@ -79,11 +85,16 @@ struct QualityReport {
   // vertex normal when it is at a vertex. 0 for a corner with a zero-length side.
   double jacobian_min = 0, jacobian_mean = 0;
   long inverted_corners = 0;  // scaled Jacobian ≤ 0
+  // Side ratio of a quad: its shortest side over its longest (1 for a
+  // rhombus, 0 for a collapsed side); the smallest over the quads (infinite
+  // without quads), and the quads below kDegenerateSideRatio.
+  double side_ratio_min = 0;
+  long degenerate_quads = 0;
   // Faces (of any vertex count) whose Newell normal Σ pᵢ × pᵢ₊₁ has a negative
   // dot product with the input's normal (as above) at the point nearest the
   // face's vertex centroid.
   long flipped_faces = 0;
-  // Faces that are flipped or have an inverted corner, ascending (0-based, in
+  // Faces that are flipped, have an inverted corner or are degenerate, ascending (0-based, in
   // file order): where to look, in a viewer that selects faces by index.
   std::vector<int> defective_faces;
 

@@ -85,6 +85,9 @@ io::Json report_document(const QualityReport& r, const std::string& input_source
                      {"min", has_corners ? io::Json(r.jacobian_min) : io::Json(nullptr)},
                      {"mean", has_corners ? io::Json(r.jacobian_mean) : io::Json(nullptr)},
                      {"inverted_corners", r.inverted_corners}};
+  doc["sides"] = {{"min_ratio", has_corners ? io::Json(r.side_ratio_min) : io::Json(nullptr)},
+                  {"degenerate_ratio", kDegenerateSideRatio},
+                  {"degenerate_quads", r.degenerate_quads}};
   doc["flipped_faces"] = r.flipped_faces;
   doc["defective_faces"] = r.defective_faces;
   doc["topology"] = {{"boundary_edges", t.boundary_edges},
@@ -111,7 +114,8 @@ io::Json report_document(const QualityReport& r, const std::string& input_source
                    {"manifold", r.checks.manifold},
                    {"oriented", r.checks.oriented},
                    {"topology_preserved", r.checks.topology_preserved},
-                   {"flip_free", r.checks.flip_free}};
+                   {"flip_free", r.checks.flip_free},
+                   {"non_degenerate", r.checks.non_degenerate}};
   doc["failures"] = r.failures();
   doc["valid"] = r.valid();
   return doc;
@@ -141,6 +145,8 @@ std::string format_report_text(const QualityReport& r, const std::string& input_
                          r.angle_mean, r.angle_sigma, r.angle_min, r.angle_max, r.angle_corners);
     out += printf_string("jacobian     scaled min %.4f, mean %.4f, %ld corners <= 0\n", r.jacobian_min,
                          r.jacobian_mean, r.inverted_corners);
+    out += printf_string("sides        shortest/longest side of a quad: min %.4f, %ld quads below %g (degenerate)\n",
+                         r.side_ratio_min, r.degenerate_quads, kDegenerateSideRatio);
   } else {
     out += "angles       no quad corners\n";
   }
@@ -179,7 +185,7 @@ std::string format_report_text(const QualityReport& r, const std::string& input_
   out += "checks       all quads " + yes_no(r.checks.all_quads) + ", watertight " + yes_no(r.checks.watertight) +
          ", manifold " + yes_no(r.checks.manifold) + ", oriented " + yes_no(r.checks.oriented) +
          ", topology preserved " + yes_no(r.checks.topology_preserved) + ", flip-free " + yes_no(r.checks.flip_free) +
-         "\n";
+         ", non-degenerate " + yes_no(r.checks.non_degenerate) + "\n";
   out += printf_string("table 2      %d %d %.2f %.2f %.6g %.6g %s %s  (vertices, ext., angle mean, sigma, edge mean, "
                        "sigma, L2, L2,1)\n",
                        t.vertices, r.extraordinary_vertices, r.angle_mean, r.angle_sigma, r.edge_mean, r.edge_sigma,

@@ -55,6 +55,18 @@ constexpr double kFittingJacobian = 0.2;
 // from the start, such moves take the place of better ones (fandisk's
 // Hausdorff distance 1.2 -> 1.6 % instead of 0.7 %).
 constexpr double kTipJacobian = 0.02;
+// No move of any step may leave a quad's shortest edge below this fraction
+// of its longest, unless it already was (and then no shorter): corner
+// angles and scaled Jacobians do not see an edge collapsing, and the angle
+// energy can be lowered by collapsing one (fairing alone did it to 218 of
+// spot's 2,560 quads at eigenfunction 40, ratio below 0.001; the raw grid's
+// lowest ratio there is 0.12).
+constexpr double kLeastEdgeRatio = 0.1;
+// ... and no fairing move below this one: right angles are also had by
+// stretching quads into thin rectangles, which fairing otherwise does where
+// the charts shear (spot at eigenfunction 40: 323 quads of 2,560 at 0.10 to
+// 0.15, from 3 before fairing; angle σ 9.01° against 9.20° at 0.25).
+constexpr double kFairingEdgeRatio = 0.25;
 // Vertices of a block, in which fitting and fairing move vertices one after
 // the other while other threads move those of other blocks: small enough
 // for many blocks to share out, large enough that a sweep still carries a
@@ -68,13 +80,18 @@ constexpr long kQueryChunk = 1024;
 
 // What a vertex move changes in the quads around it.
 struct LocalShape {
-  int defects = 0;  // inverted corners + flipped faces
+  int defects = 0;  // inverted corners + flipped faces + degenerate quads
   // Smallest corner scaled Jacobian of the corners at shape_of()'s `centre`, and of the others.
   double worst_at_centre = std::numeric_limits<double>::infinity();
   double worst_elsewhere = std::numeric_limits<double>::infinity();
   double angle_energy = 0;  // Σ (corner angle − 90°)², radians²
   int corners = 0;
+  double shortest_edge_ratio = 1;  // smallest (shortest / longest edge) of a quad
   double worst() const { return std::min(worst_at_centre, worst_elsewhere); }  // of all corners
+  // Whether `after`, in place of this, leaves no edge collapsing (kLeastEdgeRatio).
+  bool keeps_edges(const LocalShape& after, double least = kLeastEdgeRatio) const {
+    return after.shortest_edge_ratio >= std::min(shortest_edge_ratio, least);
+  }
 };
 
 // A quad mesh lying on a triangle surface, its vertices movable on it.
@@ -364,18 +381,21 @@ class QuadsOnSurface {
     }
   }
 
-  // Inverted corners (scaled Jacobian against the surface normal ≤ 0) and
-  // flipped faces (as ssq-quality decides them) among `faces`, their worst
-  // corner and angle energy; without flips, corners only and no
-  // closest-point query.
+  // Inverted corners (scaled Jacobian against the surface normal ≤ 0),
+  // flipped faces and degenerate quads (as ssq-quality decides them) among
+  // `faces`, their worst corner, side ratio and angle energy; without flips,
+  // no closest-point query.
   LocalShape shape_of(const std::vector<int>& faces, bool with_flips = true, int centre = -1) const {
     LocalShape s;
     for (int f : faces) {
       const auto& face = quads_.faces[f];
       const std::size_t n = face.size();
+      double shortest = std::numeric_limits<double>::infinity(), longest = 0;
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Vector3d p = position(face[k]);
         const Eigen::Vector3d e1 = position(face[(k + 1) % n]) - p, e2 = position(face[(k + n - 1) % n]) - p;
+        shortest = std::min(shortest, e1.norm());
+        longest = std::max(longest, e1.norm());
         const Eigen::Vector3d cross = e1.cross(e2);
         const double lengths = e1.norm() * e2.norm();
         const double jacobian = lengths > 0 ? cross.dot(normal_[face[k]]) / lengths : 0.0;
@@ -386,6 +406,9 @@ class QuadsOnSurface {
         s.angle_energy += deviation * deviation;
         ++s.corners;
       }
+      const double ratio = longest > 0 ? shortest / longest : 0.0;
+      s.shortest_edge_ratio = std::min(s.shortest_edge_ratio, ratio);
+      s.defects += n == 4 && ratio < quality::kDegenerateSideRatio;
       if (with_flips) s.defects += projector_.opposes(quads_.V, face);
     }
     return s;
@@ -550,9 +573,10 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         for (const Eigen::Vector3d& move : moves) {
           on.move(v, p, move);
           const LocalShape after = on.shape_of(on.incident(v));
-          const bool acceptable = after.defects < before.defects ||
-                                  (after.defects == before.defects &&
-                                   after.worst() >= std::min(before.worst(), kAcceptableJacobian));
+          const bool acceptable = before.keeps_edges(after) &&
+                                  (after.defects < before.defects ||
+                                   (after.defects == before.defects &&
+                                    after.worst() >= std::min(before.worst(), kAcceptableJacobian)));
           // The first acceptable move (the plain smoothing step when it is), unless a later one leaves fewer defects.
           if (acceptable && (!found || after.defects < best.defects)) {
             best = after;
@@ -658,7 +682,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
     for (double fraction : {1.0, 0.5, 0.25}) {
       on.move(v, p, fraction * (target - p));
       const LocalShape after = on.shape_of(on.incident(v), true, v);
-      if (after.defects > before.defects ||
+      if (after.defects > before.defects || !before.keeps_edges(after) ||
           after.worst_elsewhere < std::min(before.worst(), kFittingJacobian) ||
           after.worst_at_centre < std::min(before.worst(), centre_limit)) continue;
       QuadsOnSurface::Closeness close = on.closeness(v);
@@ -737,6 +761,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       const LocalShape after = on.shape_of(on.incident(v), false);
       on.place(v, p, old_normal);
       if (after.defects <= corners_before.defects && after.worst() >= std::min(before.worst(), kAcceptableJacobian) &&
+          before.keeps_edges(after, kFairingEdgeRatio) &&
           after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
         return after.angle_energy;
       return std::nullopt;

@@ -23,6 +23,11 @@
 // the vertices within 2, 4 or 8 edges of it step to their neighbours' mean,
 // kept for the smallest region that leaves fewer defects; then the sweeps
 // run again (up to 3 times).
+// Degenerate quads (a side collapsed, quality::kDegenerateSideRatio) count
+// as defects too, and no move of this step, fitting or fairing leaves a
+// quad's shortest side below 0.1 of its longest (fairing: 0.25) unless it
+// already was, nor shortens it then: angles and scaled Jacobians do not see
+// a side collapsing, and fairing's angle energy drops by collapsing one.
 // Connectivity is untouched: the mesh stays conforming, and extraordinary
 // vertices stay at the complex's nodes.
 #include <optional>
@@ -34,7 +39,7 @@ namespace ssq::remesh {
 
 struct SmoothingResult {
   long moves = 0;           // vertex moves kept, over all sweeps
-  long defects_before = 0;  // inverted corners (scaled Jacobian ≤ 0) + flipped faces, as ssq-quality counts them, before ...
+  long defects_before = 0;  // inverted corners (scaled Jacobian ≤ 0) + flipped faces + degenerate quads, as ssq-quality counts them, before ...
   long defects_after = 0;   // ... and after
 };
 

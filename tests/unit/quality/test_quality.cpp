@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 
 #include "quality/quad_fixtures.h"
 #include "test_support.h"
@@ -135,6 +136,36 @@ TEST_CASE("a vertex folded over its neighbour: the defective faces are those aro
   CHECK(std::is_sorted(r.defective_faces.begin(), r.defective_faces.end()));
   for (int f : r.defective_faces)
     CHECK(std::find(quad.faces[f].begin(), quad.faces[f].end(), v) != quad.faces[f].end());
+}
+
+TEST_CASE("a quad with a collapsed side is degenerate, though no corner is inverted", "[quality]") {
+  // A vertex of a regular torus grid slid along a side to 0.5 % of its
+  // length from the next vertex: every corner still turns the right way,
+  // but the two quads on that side have a side 200 times shorter than the others.
+  auto torus = test::quad_torus(24, 12);
+  const auto input = test::triangulated(torus);
+  const auto regular = quality::measure_quality(input, torus, few_samples());
+  CHECK(regular.degenerate_quads == 0);
+  CHECK(regular.side_ratio_min > 0.3);
+  CHECK(regular.checks.non_degenerate);
+  const int v = torus.faces[40][0], w = torus.faces[40][1];
+  torus.V.row(v) = torus.V.row(w) + 0.005 * (torus.V.row(v) - torus.V.row(w));
+  const auto r = quality::measure_quality(input, torus, few_samples());
+  CHECK(r.inverted_corners == 0);
+  CHECK(r.flipped_faces == 0);
+  CHECK(r.checks.flip_free);
+  CHECK(r.degenerate_quads == 2);
+  CHECK(r.side_ratio_min < quality::kDegenerateSideRatio);
+  CHECK_FALSE(r.checks.non_degenerate);
+  CHECK_FALSE(r.valid());
+  REQUIRE(r.defective_faces.size() == 2);
+  for (int f : r.defective_faces) {
+    const auto& face = torus.faces[f];
+    CHECK(std::find(face.begin(), face.end(), v) != face.end());
+    CHECK(std::find(face.begin(), face.end(), w) != face.end());
+  }
+  REQUIRE(r.failures().size() == 1);
+  CHECK(r.failures()[0].find("2 degenerate quads") == 0);
 }
 
 TEST_CASE("a quad mesh with a hole reports boundary edges and is not valid", "[quality]") {

@@ -255,6 +255,30 @@ TEST_CASE("fairing undoes a smooth shear, which no neighbour-averaging move sees
   CHECK(after.flipped_faces == 0);
 }
 
+TEST_CASE("fairing collapses no side of a quad, which the angle energy alone would reward", "[remesh]") {
+  // A jittered 10 × 10 cube sphere stretched with its sphere into a 2:1:1
+  // ellipsoid: sheared, stretched quads. The right angles are had cheaply by
+  // sliding a vertex onto its neighbour, which no corner angle or scaled
+  // Jacobian sees: without the side-ratio bound, fairing takes the smallest
+  // side ratio from 0.15 to 6e-5 here.
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  mesh::PolygonSoup quads = jittered_cube_sphere(sphere, 10);
+  mesh::Vertices stretched = sphere.V();
+  stretched.col(0) *= 2;
+  quads.V.col(0) *= 2;
+  const mesh::TriMesh ellipsoid(stretched, sphere.F());
+  lay_on(ellipsoid, quads);
+  const quality::QualityReport before = measure_valid(ellipsoid, quads);
+  remesh::finish_on_surface(ellipsoid, quads, {});
+  const quality::QualityReport after = quality::measure_quality(ellipsoid, quads);
+  INFO("side ratio " << before.side_ratio_min << " -> " << after.side_ratio_min << ", angle sigma "
+                     << before.angle_sigma << " -> " << after.angle_sigma);
+  CHECK(after.degenerate_quads == 0);
+  CHECK(after.side_ratio_min >= std::min(before.side_ratio_min, 0.25) - 1e-12);
+  CHECK(after.angle_sigma < before.angle_sigma);
+  CHECK(after.valid());
+}
+
 TEST_CASE("fitting moves the grid onto a bump it steps over, keeping the quads valid", "[remesh]") {
   // A unit sphere with a narrow bump (height 0.15, width about half a quad
   // edge) centred between the grid vertices of a cube sphere laid on it: the
