@@ -34,7 +34,7 @@ irregular = sum(1 for k in corners.values() if k != 4)
 c = q["checks"]
 problems = [k for k in ("all_quads", "watertight", "manifold", "oriented", "topology_preserved") if not c[k]]
 if required == "valid" and not q["valid"]:
-  problems.append("not valid: %d flipped faces, %d inverted corners" % (q["flipped_faces"], q["jacobian"]["inverted_corners"]))
+  problems.append("not valid: " + "; ".join(q["failures"]))
 if p["chart_defects"]:
   problems.append("%d chart defects" % p["chart_defects"])
 if q["valence"]["extraordinary"] != irregular:
