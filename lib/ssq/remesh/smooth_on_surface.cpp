@@ -55,18 +55,22 @@ constexpr double kFittingJacobian = 0.2;
 // from the start, such moves take the place of better ones (fandisk's
 // Hausdorff distance 1.2 -> 1.6 % instead of 0.7 %).
 constexpr double kTipJacobian = 0.02;
-// No move of any step may leave a quad's shortest edge below this fraction
-// of its longest, unless it already was (and then no shorter): corner
-// angles and scaled Jacobians do not see an edge collapsing, and the angle
-// energy can be lowered by collapsing one (fairing alone did it to 218 of
-// spot's 2,560 quads at eigenfunction 40, ratio below 0.001; the raw grid's
-// lowest ratio there is 0.12).
-constexpr double kLeastEdgeRatio = 0.1;
-// ... and no fairing move below this one: right angles are also had by
-// stretching quads into thin rectangles, which fairing otherwise does where
-// the charts shear (spot at eigenfunction 40: 323 quads of 2,560 at 0.10 to
-// 0.15, from 3 before fairing; angle σ 9.01° against 9.20° at 0.25).
-constexpr double kFairingEdgeRatio = 0.25;
+// Side ratio (shortest over longest side of a quad) that a move may leave,
+// unless the quad was already below it (and then no lower): corner angles
+// and scaled Jacobians do not see a side collapsing, and the angle energy
+// drops by collapsing one (unbounded, fairing left 218 of spot's 2,560 quads
+// at eigenfunction 40 below 0.001; the raw grid's lowest there is 0.12).
+// Repair: down to degenerate, not below (0.1 here left a flipped face or
+// inverted corners in 4 runs of issue 4's sweep that are valid without it).
+// Fitting: a vertex pulled onto a horn tip stands on long thin quads (0.1
+// here cut spot's horn at eigenfunction 32: Hausdorff 1.1 -> 3.3 %).
+// Fairing: right angles are also had by stretching quads into thin
+// rectangles where the charts shear (spot at eigenfunction 40: with 0.1,
+// 323 quads of 2,560 between 0.10 and 0.15, from 3 before fairing; angle σ
+// 9.01° against 9.20° at 0.25).
+constexpr double kRepairSideRatio = quality::kDegenerateSideRatio;
+constexpr double kFittingSideRatio = 0.02;
+constexpr double kFairingSideRatio = 0.25;
 // Vertices of a block, in which fitting and fairing move vertices one after
 // the other while other threads move those of other blocks: small enough
 // for many blocks to share out, large enough that a sweep still carries a
@@ -86,11 +90,11 @@ struct LocalShape {
   double worst_elsewhere = std::numeric_limits<double>::infinity();
   double angle_energy = 0;  // Σ (corner angle − 90°)², radians²
   int corners = 0;
-  double shortest_edge_ratio = 1;  // smallest (shortest / longest edge) of a quad
+  double shortest_side_ratio = 1;  // smallest (shortest / longest edge) of a quad
   double worst() const { return std::min(worst_at_centre, worst_elsewhere); }  // of all corners
-  // Whether `after`, in place of this, leaves no edge collapsing (kLeastEdgeRatio).
-  bool keeps_edges(const LocalShape& after, double least = kLeastEdgeRatio) const {
-    return after.shortest_edge_ratio >= std::min(shortest_edge_ratio, least);
+  // Whether `after`, in place of this, leaves every quad's side ratio at `least` or more, or no lower than before.
+  bool keeps_sides(const LocalShape& after, double least) const {
+    return after.shortest_side_ratio >= std::min(shortest_side_ratio, least);
   }
 };
 
@@ -407,7 +411,7 @@ class QuadsOnSurface {
         ++s.corners;
       }
       const double ratio = longest > 0 ? shortest / longest : 0.0;
-      s.shortest_edge_ratio = std::min(s.shortest_edge_ratio, ratio);
+      s.shortest_side_ratio = std::min(s.shortest_side_ratio, ratio);
       s.defects += n == 4 && ratio < quality::kDegenerateSideRatio;
       if (with_flips) s.defects += projector_.opposes(quads_.V, face);
     }
@@ -573,7 +577,7 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
         for (const Eigen::Vector3d& move : moves) {
           on.move(v, p, move);
           const LocalShape after = on.shape_of(on.incident(v));
-          const bool acceptable = before.keeps_edges(after) &&
+          const bool acceptable = before.keeps_sides(after, kRepairSideRatio) &&
                                   (after.defects < before.defects ||
                                    (after.defects == before.defects &&
                                     after.worst() >= std::min(before.worst(), kAcceptableJacobian)));
@@ -682,7 +686,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
     for (double fraction : {1.0, 0.5, 0.25}) {
       on.move(v, p, fraction * (target - p));
       const LocalShape after = on.shape_of(on.incident(v), true, v);
-      if (after.defects > before.defects || !before.keeps_edges(after) ||
+      if (after.defects > before.defects || !before.keeps_sides(after, kFittingSideRatio) ||
           after.worst_elsewhere < std::min(before.worst(), kFittingJacobian) ||
           after.worst_at_centre < std::min(before.worst(), centre_limit)) continue;
       QuadsOnSurface::Closeness close = on.closeness(v);
@@ -761,7 +765,7 @@ FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& q
       const LocalShape after = on.shape_of(on.incident(v), false);
       on.place(v, p, old_normal);
       if (after.defects <= corners_before.defects && after.worst() >= std::min(before.worst(), kAcceptableJacobian) &&
-          before.keeps_edges(after, kFairingEdgeRatio) &&
+          before.keeps_sides(after, kFairingSideRatio) &&
           after.angle_energy < before.angle_energy - kLeastEnergyDrop * before.corners)
         return after.angle_energy;
       return std::nullopt;

@@ -24,10 +24,10 @@
 // kept for the smallest region that leaves fewer defects; then the sweeps
 // run again (up to 3 times).
 // Degenerate quads (a side collapsed, quality::kDegenerateSideRatio) count
-// as defects too, and no move of this step, fitting or fairing leaves a
-// quad's shortest side below 0.1 of its longest (fairing: 0.25) unless it
-// already was, nor shortens it then: angles and scaled Jacobians do not see
-// a side collapsing, and fairing's angle energy drops by collapsing one.
+// as defects too, and no move leaves a quad's shortest side below that
+// fraction of its longest (fitting: 0.02, fairing: 0.25) unless it already
+// was, nor lower then: angles and scaled Jacobians do not see a side
+// collapsing, and fairing's angle energy drops by collapsing one.
 // Connectivity is untouched: the mesh stays conforming, and extraordinary
 // vertices stay at the complex's nodes.
 #include <optional>
