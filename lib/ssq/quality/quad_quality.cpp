@@ -117,6 +117,16 @@ std::vector<std::array<int, 3>> split_face(const mesh::Vertices& V, const std::v
   return triangles;
 }
 
+double side_ratio(const mesh::Vertices& V, const std::vector<int>& face) {
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    const double length = (row(V, face[k]) - row(V, face[(k + 1) % face.size()])).norm();
+    shortest = std::min(shortest, length);
+    longest = std::max(longest, length);
+  }
+  return longest > 0 ? shortest / longest : 0.0;
+}
+
 Triangulation split_faces(const mesh::PolygonSoup& soup) {
   Triangulation t;
   t.triangles.reserve(2 * soup.faces.size());
@@ -201,12 +211,9 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   for (std::size_t f = 0; f < quad.faces.size(); ++f) {
     const auto& face = quad.faces[f];
     bool defective = face_flipped[f];  // any face may be flipped; only quads have corners measured
-    double shortest = std::numeric_limits<double>::infinity(), longest = 0;
     for (int k = 0; k < 4 && face.size() == 4; ++k) {
       const Eigen::Vector3d p = row(Q, face[k]);
       const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
-      shortest = std::min(shortest, e1.norm());
-      longest = std::max(longest, e1.norm());
       const Eigen::Vector3d cross = e1.cross(e2);
       const double angle = std::atan2(cross.norm(), e1.dot(e2)) * kDegrees;
       angles.add(angle);
@@ -220,7 +227,7 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
       }
     }
     if (face.size() == 4) {
-      const double ratio = longest > 0 ? shortest / longest : 0.0;
+      const double ratio = side_ratio(Q, face);
       r.side_ratio_min = std::min(r.side_ratio_min, ratio);
       if (ratio < kDegenerateSideRatio) {
         ++r.degenerate_quads;

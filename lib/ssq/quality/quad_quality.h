@@ -126,6 +126,10 @@ struct Triangulation {
 Triangulation split_faces(const mesh::PolygonSoup& soup);
 std::vector<std::array<int, 3>> split_face(const mesh::Vertices& V, const std::vector<int>& face);
 
+// A face's shortest side over its longest (0 when every side has zero
+// length); below kDegenerateSideRatio a quad is degenerate.
+double side_ratio(const mesh::Vertices& V, const std::vector<int>& face);
+
 // \pre check_polygon_soup(quad) passes; input has at least one face.
 QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSoup& quad,
                               const QualityOptions& options = {});

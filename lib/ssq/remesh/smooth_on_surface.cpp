@@ -90,7 +90,7 @@ struct LocalShape {
   double worst_elsewhere = std::numeric_limits<double>::infinity();
   double angle_energy = 0;  // Σ (corner angle − 90°)², radians²
   int corners = 0;
-  double shortest_side_ratio = 1;  // smallest (shortest / longest edge) of a quad
+  double shortest_side_ratio = 1;  // smallest quality::side_ratio of the faces
   double worst() const { return std::min(worst_at_centre, worst_elsewhere); }  // of all corners
   // Whether `after`, in place of this, leaves every quad's side ratio at `least` or more, or no lower than before.
   bool keeps_sides(const LocalShape& after, double least) const {
@@ -394,12 +394,9 @@ class QuadsOnSurface {
     for (int f : faces) {
       const auto& face = quads_.faces[f];
       const std::size_t n = face.size();
-      double shortest = std::numeric_limits<double>::infinity(), longest = 0;
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Vector3d p = position(face[k]);
         const Eigen::Vector3d e1 = position(face[(k + 1) % n]) - p, e2 = position(face[(k + n - 1) % n]) - p;
-        shortest = std::min(shortest, e1.norm());
-        longest = std::max(longest, e1.norm());
         const Eigen::Vector3d cross = e1.cross(e2);
         const double lengths = e1.norm() * e2.norm();
         const double jacobian = lengths > 0 ? cross.dot(normal_[face[k]]) / lengths : 0.0;
@@ -410,7 +407,7 @@ class QuadsOnSurface {
         s.angle_energy += deviation * deviation;
         ++s.corners;
       }
-      const double ratio = longest > 0 ? shortest / longest : 0.0;
+      const double ratio = quality::side_ratio(quads_.V, face);
       s.shortest_side_ratio = std::min(s.shortest_side_ratio, ratio);
       s.defects += n == 4 && ratio < quality::kDegenerateSideRatio;
       if (with_flips) s.defects += projector_.opposes(quads_.V, face);
