@@ -45,6 +45,11 @@ int main(int argc, char** argv) {
   app->add_option("--coarse-vertices", options.coarse_vertices, "Size of the band-search approximation (§3.2)")
       ->check(CLI::Range(50, 100000))
       ->capture_default_str();
+  app->add_option("--max-band-pairs", options.max_band_pairs,
+                  "Most eigenpairs of the approximation a band search computes; a patch count beyond their reach "
+                  "is sought at the eigenvalue Weyl's law predicts")
+      ->check(CLI::Range(2, 5000))
+      ->capture_default_str();
   app->add_option("--candidates", options.fine_pairs, "Eigenpairs near the chosen band to consider (§5.4)")
       ->check(CLI::Range(1, 200))
       ->capture_default_str();

@@ -2,7 +2,8 @@
 # The driver: --target-faces lands within ±15 % of the target, the result is
 # a valid quad mesh, the kept work folder's commands.sh re-runs the stages to
 # the same bytes, pipeline.json records every stage and the verdict, and
-# --require-valid writes only valid results; a large target widens the band;
+# --require-valid writes only valid results; a large target widens the band,
+# and past --max-band-pairs the band is extrapolated by Weyl's law;
 # among valid candidates the closest to the input is chosen.
 source "$(dirname "$0")/lib.sh"
 
@@ -41,6 +42,22 @@ ssq-quadrangulate -q ellipsoid.obj -o fine.obj --target-faces 9000 --candidates 
 jq -e '.choice.patches >= 0.85 * .choice.target_patches' finework/band.json >/dev/null ||
   fail "the band offers $(jq -c .choice finework/band.json)"
 echo "target 9000: band $(jq -c '[.choice.index, .choice.patches, .choice.target_patches]' finework/band.json)"
+# Past the most pairs it may compute (--max-band-pairs), the band falls short;
+# its eigenvalue scaled by the shortfall (Weyl's law: the patch count grows
+# about linearly with the eigenvalue) is where the candidates are sought on the
+# full mesh: near where the widened search above found the patch count wanted.
+ssq-quadrangulate -q ellipsoid.obj -o capped.obj --target-faces 9000 --candidates 4 --max-band-pairs 81 --keep cappedwork \
+  2>/dev/null || fail "ssq-quadrangulate --max-band-pairs 81 failed"
+jq -e '.choice.patches < 0.85 * .choice.target_patches' cappedwork/band.json >/dev/null ||
+  fail "81 pairs reach the target: $(jq -c .choice cappedwork/band.json)"
+sigma=$(jq .sigma cappedwork/eigs.json)
+jq -e --argjson sigma "$sigma" --slurpfile capped cappedwork/band.json '
+    $sigma > $capped[0].choice.eigenvalue and ($sigma / .choice.eigenvalue - 1 | fabs) <= 0.15' finework/band.json >/dev/null ||
+  fail "candidates sought at $sigma: band $(jq .choice.eigenvalue cappedwork/band.json), widened band $(jq .choice.eigenvalue finework/band.json)"
+jq -e '.valid' cappedwork/quality.json >/dev/null || fail "extrapolated band: $(jq -c .failures cappedwork/quality.json)"
+faces=$(grep -c '^f ' capped.obj)
+python3 -c "import sys; sys.exit(0 if abs($faces - 9000) <= 0.15 * 9000 else 1)" || fail "--max-band-pairs 81 gave $faces faces"
+echo "target 9000 within 81 pairs: band $(jq -c '[.choice.index, .choice.eigenvalue]' cappedwork/band.json), sought at $sigma, widened band $(jq .choice.eigenvalue finework/band.json), $faces faces"
 # The last line says the result is valid; a driver that is not told --quiet says so.
 ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
 tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"

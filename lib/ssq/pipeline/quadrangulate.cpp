@@ -45,9 +45,8 @@ constexpr double kRemotenessStep = 2;
 // instead of 1.49 %), worth it where a protrusion is cut, not for that.
 constexpr double kAcceptableHausdorff = 0.02;
 // A band search whose best complex has fewer than this fraction of the target
-// patches is repeated with more pairs, up to kMaxBandPairs.
+// patches is repeated with more pairs, up to QuadrangulateOptions::max_band_pairs.
 constexpr double kBandShortfall = 0.85;
-constexpr int kMaxBandPairs = 501;
 // The fewest quads a component of an assembly is given (a cube's 6).
 constexpr int kLeastComponentFaces = 6;
 // Each layout of smaller patches tried has this fraction of the previous
@@ -335,9 +334,9 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // approximation keeping the pairs-to-vertices ratio of the first one.
   const int reached = band.table["choice"]["patches"].get<int>();
   const int wanted = band.table["choice"]["target_patches"].get<int>();
-  if (reached < kBandShortfall * wanted && band.pairs == options.band_pairs && band.pairs < kMaxBandPairs) {
+  if (reached < kBandShortfall * wanted && band.pairs == options.band_pairs && band.pairs < options.max_band_pairs) {
     const int top = band.table["choice"]["index"].get<int>();
-    const int pairs = std::min(kMaxBandPairs, static_cast<int>(std::ceil(1.2 * top * wanted / std::max(1, reached))) + 1);
+    const int pairs = std::min(options.max_band_pairs, static_cast<int>(std::ceil(1.2 * top * wanted / std::max(1, reached))) + 1);
     if (pairs > band.pairs) {
       const int coarse = std::max(options.coarse_vertices,
                                   static_cast<int>(std::lround(double(options.coarse_vertices) * pairs / options.band_pairs)));
@@ -347,6 +346,18 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   Layout layout;
   layout.target_patches = band.table["choice"]["target_patches"].get<int>();  // ssq-band derives it from the face target
   layout.eigenvalue = band.table["choice"]["mass_adjusted_eigenvalue"].get<double>();
+  // Still short (the pair count is capped, or the patches grow more slowly
+  // than the index at these frequencies): Weyl's law once more. The eigenvalue
+  // grows about linearly with the index, as the patch count does, so the
+  // choice's eigenvalue scaled by the shortfall is about where the wanted
+  // patch count is, and the pairs nearest it on the full mesh are the
+  // candidates (the dragon at 3 × 3 quads per patch wants 3,333 patches; pair
+  // 500 of its approximation gives 664). Not beyond the spectrum of a mesh
+  // the band covered whole.
+  const int chosen_patches = band.table["choice"]["patches"].get<int>();
+  const bool extrapolated = chosen_patches < kBandShortfall * layout.target_patches &&
+                            (band.multiresolution || band.pairs < surface_vertices - 1 - options.fine_pairs);
+  if (extrapolated) layout.eigenvalue *= double(layout.target_patches) / std::max(1, chosen_patches);
   if (previous_eigenvalue && *previous_eigenvalue == layout.eigenvalue) {
     layout.repeats_previous = true;
     return layout;
@@ -355,7 +366,7 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // Eq. 4: the pairs nearest the chosen eigenvalue on the full mesh.
   std::string eigs = run.file("coarse.eigs.json");
   std::vector<std::string> candidates;
-  if (band.multiresolution) {
+  if (band.multiresolution || extrapolated) {
     eigs = run.file("eigs.json");
     run.stage("Laplacian", "ssq-laplace", {surface, "-o", run.file("L.mtx"), "--mass", run.file("M.mtx")});
     run.stage(std::to_string(options.fine_pairs) + " eigenpairs nearest the band", "ssq-eigs",
@@ -528,7 +539,7 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
                                      run.file(name), "--density", std::to_string(options.preferred_density), "--smaller-layouts",
                                      std::to_string(options.smaller_layouts),
                                      "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
-                                     "--candidates", std::to_string(options.fine_pairs), "--threads",
+                                     "--max-band-pairs", std::to_string(options.max_band_pairs), "--candidates", std::to_string(options.fine_pairs), "--threads",
                                      std::to_string(options.threads)};
     if (options.require_valid) args.push_back("--require-valid");
     run.stage("component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) + " (" +

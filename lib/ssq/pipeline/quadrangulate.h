@@ -31,6 +31,7 @@ struct QuadrangulateOptions {
   std::string tools_folder;            // where the ssq-* executables are
   int coarse_vertices = 1000;          // band search mesh size (skipped for smaller inputs)
   int band_pairs = 81;                 // eigenpairs on the coarse mesh (constant + 80)
+  int max_band_pairs = 501;            // most eigenpairs a repeated band search computes; beyond, Weyl's law
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
   int threads = 0;                     // for ssq-select and ssq-quality, and candidates relaxed at once; 0: all cores
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
