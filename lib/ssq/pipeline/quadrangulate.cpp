@@ -539,8 +539,9 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
                                      run.file(name), "--density", std::to_string(options.preferred_density), "--smaller-layouts",
                                      std::to_string(options.smaller_layouts),
                                      "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
-                                     "--max-band-pairs", std::to_string(options.max_band_pairs), "--candidates", std::to_string(options.fine_pairs), "--threads",
-                                     std::to_string(options.threads)};
+                                     "--max-band-pairs", std::to_string(options.max_band_pairs),
+                                     "--candidates", std::to_string(options.fine_pairs),
+                                     "--threads", std::to_string(options.threads)};
     if (options.require_valid) args.push_back("--require-valid");
     run.stage("component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) + " (" +
                   std::to_string(components[i].soup.V.rows()) + " vertices)",
