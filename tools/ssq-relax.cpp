@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
                   "Refinements by anti-cancellation (§5.2.3) at most when merged arcs or flipped triangles remain; 0: none")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  app->add_option("--stretch-rounds", options.stretch_rounds,
+                  "Rounds of stretch-minimizing reweighting of the relaxed charts (Yoshizawa et al. 2004), each kept "
+                  "while the L2 stretch falls; 0: harmonic charts only")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   app->add_flag("--no-relocation", no_relocation, "Only solve and swap: do not move nodes (§5.2.2)");
   app->add_flag("--best-effort", best_effort,
                 "Exit 0 even when the iteration limit is reached or flipped triangles or merged arcs remain");
@@ -56,7 +61,8 @@ int main(int argc, char** argv) {
     const io::Json header = io::document_header("param", 1, "ssq-relax",
                                                 {{"max_iterations", options.max_iterations},
                                                  {"relocation", options.relocate},
-                                                 {"max_refinements", options.max_refinements}});
+                                                 {"max_refinements", options.max_refinements},
+                                                 {"stretch_rounds", options.stretch_rounds}});
     const io::Json source = {{"mesh", io::display_name(mesh_path)}, {"complex", io::display_name(complex_path)}};
     io::write_document(output, param::to_json(mesh, result, header, source));
   });

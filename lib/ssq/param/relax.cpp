@@ -1,7 +1,9 @@
 #include "ssq/param/relax.h"
+#include "ssq/param/stretch.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <optional>
 #include <string>
@@ -88,6 +90,8 @@ constexpr int kPatience = 3;
 // Refinements undone in a row after which the next candidates are not tried
 // either: each costs a whole relaxation and they rarely start helping again.
 constexpr int kUndoneLimit = 3;
+// Solves at most per stretch-reweighting round, each followed by swaps.
+constexpr int kStretchSolves = 10;
 
 // How far the node at vertex n is from where the parameterization wants it:
 // the incident sectors are unfolded around the node, mapped by z^(4/k) so
@@ -270,6 +274,72 @@ std::unique_ptr<Atlas> chart_split(const TriMesh& mesh, const complex::Complex& 
   return nullptr;
 }
 
+// Stretch-minimizing reweighting of the relaxed charts (stretch.h), the
+// complex as relaxed: each round divides the weights by the stretch of the
+// last and solves again; a round is kept when the stretch falls by 0.1 % or
+// more with no more flipped triangles left after untangling (untangle.h,
+// which the returned charts go through), else tried again with half the
+// exponent (1, 1/2, 1/4, 1/8), and the exponent that worked is where the next
+// round starts. Arcs re-traced through the reweighted charts may merge where
+// they did not (the charts open up in the middle of a patch and close in at
+// its corners): the merged edges are reported, not judged, as the grid is
+// sampled from the charts. Returns the rounds kept.
+// Flipped triangles left once a copy of `atlas` is untangled.
+int folds_left(const Atlas& atlas) {
+  Atlas copy(atlas);
+  return untangle_charts(copy).flipped_after;
+}
+
+int reduce_stretch(Snapshot& best, const EdgeWeights& harmonic, ParamSolver& solver, int rounds, RelaxResult& result) {
+  constexpr double kSmallestExponent = 0.125;
+  const TriMesh& mesh = best.atlas->mesh();
+  Stretch current = measure_stretch(*best.atlas);
+  result.stretch_before = current.mean;
+  EdgeWeights weights = harmonic;
+  double exponent = 1;
+  int best_folds = folds_left(*best.atlas);
+  int kept = 0;
+  while (kept < rounds && exponent >= kSmallestExponent) {
+    const EdgeWeights trial_weights = divide_by_stretch(mesh, weights, current.vertex, exponent);
+    // Solve and swap (§5.2.1) until no vertex is out of range: the charts
+    // open up, and vertices cross into the patches they now belong to.
+    auto atlas = std::make_unique<Atlas>(*best.atlas);
+    Snapshot now{nullptr, {}, 0, {}, best.converged};
+    for (int solve = 0; solve < kStretchSolves; ++solve) {
+      solver.solve(*atlas, trial_weights);
+      now.distortion = measure_distortion(*atlas);
+      const int swaps = atlas->swap_out_of_range();
+      if (swaps + atlas->regrow_patches() == 0) break;
+    }
+    const FaceCharts charts = face_charts(*atlas);
+    const ChartLocator locator(mesh, charts, side_gluings(*atlas));
+    now.arcs = trace_arcs(*atlas, locator);
+    separate_at_nodes(*atlas, now.arcs);
+    now.merged = count_merged_edges(mesh, now.arcs);
+    const Stretch next = measure_stretch(*atlas);
+    const int folds = folds_left(*atlas);
+    const bool better = folds <= best_folds && next.mean < current.mean * (1 - 1e-3);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "stretch round %d (exponent %g): L2 stretch %.6g -> %.6g, %d flipped (%d after untangling), %d merged edges%s",
+                  kept + 1, exponent, current.mean, next.mean, now.distortion.flipped, folds, now.merged,
+                  better ? "" : ": undone");
+    log::info(line);
+    if (!better) {
+      exponent /= 2;
+      continue;
+    }
+    now.atlas = std::move(atlas);
+    best = std::move(now);
+    weights = trial_weights;
+    current = next;
+    best_folds = folds;
+    ++kept;
+  }
+  result.stretch_after = current.mean;
+  return kept;
+}
+
 }  // namespace
 
 RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, const RelaxOptions& options) {
@@ -317,6 +387,7 @@ RelaxResult relax(const mesh::TriMesh& mesh, const complex::Complex& complex, co
   }
   // Refinements are judged by what the relaxation reached; the parameterization
   // returned has its folds untangled.
+  result.stretch_rounds = reduce_stretch(best, weights, solver, options.stretch_rounds, result);
   result.relaxed_distortion = best.distortion;
   const UntangleResult untangled = options.untangle ? untangle_charts(*best.atlas) : UntangleResult{};
   if (untangled.flipped_before > 0) {

@@ -55,6 +55,10 @@ struct RelaxOptions {
   // Untangle the folds of the returned parameterization (untangle.h). The
   // selection (§5.4) ranks complexes by one step as the paper does, without.
   bool untangle = true;
+  // Rounds of stretch-minimizing reweighting (stretch.h) of the relaxed
+  // charts, each kept while the L2 stretch falls with no more flipped
+  // triangles left after untangling; 0: the harmonic charts of the paper.
+  int stretch_rounds = 0;
 };
 
 struct RelaxResult {
@@ -69,6 +73,9 @@ struct RelaxResult {
   bool converged = false;                  // the returned one's relaxation stopped because nothing improved
   int refinements = 0;                     // anti-cancellations performed
   int unknowns = 0;
+  int stretch_rounds = 0;                  // reweighting rounds kept
+  double stretch_before = 0;               // L2 stretch of the relaxed harmonic charts (measure_stretch) ...
+  double stretch_after = 0;                // ... and of the returned ones, before untangling
 };
 
 // \pre mesh closed; complex valid for mesh.

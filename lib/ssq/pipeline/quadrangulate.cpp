@@ -44,6 +44,12 @@ constexpr double kRemotenessStep = 2;
 // extraordinary vertices instead of 10, for a Hausdorff distance of 0.72 %
 // instead of 1.49 %), worth it where a protrusion is cut, not for that.
 constexpr double kAcceptableHausdorff = 0.02;
+// Degrees of angle σ the stretch-minimizing charts may cost (stretch_choice).
+constexpr double kStretchAngleCost = 1.0;
+// Within this (relative to the bounding-box diagonal, as the paper's results
+// are) a result is not tried again with stretch-minimizing charts: the second
+// relaxation would add about half the driver's time (the bunny: 15 s to 32 s).
+constexpr double kCloseHausdorff = 0.005;
 // A band search whose best complex has fewer than this fraction of the target
 // patches is repeated with more pairs, up to QuadrangulateOptions::max_band_pairs.
 constexpr double kBandShortfall = 0.85;
@@ -155,7 +161,7 @@ class Runner {
 
 // A candidate's quad mesh and how good it is.
 struct Attempt {
-  std::string param, quads, quality_file;
+  std::string complex, param, quads, quality_file;
   io::Json candidate, quality;
   std::size_t failed_checks = 0;  // 0: valid
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
@@ -234,7 +240,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
       }
     }
     const std::string number = std::to_string(tag);
-    Attempt attempt{run.file("param." + number + ".json"), run.file("quads." + number + context.extension),
+    Attempt attempt{complex_file, run.file("param." + number + ".json"), run.file("quads." + number + context.extension),
                     run.file("quality." + number + ".json"), candidate, {}};
     const StageRun relax = step("relax and parameterize (candidate " + std::to_string(r + 1) + ")", "ssq-relax",
                                 {surface, complex_file, "--best-effort", "--max-refinements", "0", "-o", attempt.param});
@@ -445,6 +451,60 @@ void deliver(Runner& run, const QuadrangulateOptions& options, const std::string
   run.copy(quads, fs::absolute(options.output).string());
 }
 
+// The chosen complex relaxed again with stretch-minimizing charts (ssq-relax
+// --stretch-rounds), remeshed, repaired, fitted and faired as the choice was.
+// The choice is made on the paper's harmonic charts; these trade conformality
+// for even sampling (a protrusion inside a patch gets quads as large as the
+// rest rather than a few large ones): taken when the result is valid and on
+// target, nearer the input than the harmonic one and its angle σ worse by at
+// most kStretchAngleCost (bob: Hausdorff 0.70 -> 0.48 %, angle σ 3.4 -> 4.3°).
+struct Stretched {
+  std::string param, quads;
+};
+std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
+                                        const std::string& input, const Attempt& choice, const std::string& quads,
+                                        int target_faces) {
+  const std::string extension = fs::path(quads).extension().string();
+  const Stretched stretched{run.file("param.stretched.json"), run.file("quads.stretched" + extension)};
+  const std::string threads = std::to_string(options.threads);
+  const StageRun relax =
+      run.execute("relax the choice with stretch-minimizing charts", "ssq-relax",
+                  {surface, choice.complex, "--best-effort", "--max-refinements", "0", "--stretch-rounds",
+                   std::to_string(options.stretch_rounds), "-o", stretched.param});
+  run.record(relax);
+  if (relax.status == 1) return std::nullopt;
+  run.require_success(relax);
+  if (io::read_document(stretched.param, "param")["stretch"]["rounds"].get<int>() == 0) return std::nullopt;
+  const StageRun remesh = run.execute("remesh it", "ssq-remesh",
+                                      {surface, stretched.param, "--target-faces", std::to_string(target_faces),
+                                       "--threads", threads, "-o", stretched.quads});
+  run.record(remesh);
+  if (remesh.status == kExitDataError) return std::nullopt;
+  run.require_success(remesh);
+  auto measure = [&](const std::string& label, const std::string& mesh, const std::string& name) {
+    run.stage(label, "ssq-quality", {input, mesh, "--json", "-o", run.file(name), "--threads", threads});
+    return io::read_document(run.file(name), "quality");
+  };
+  const io::Json harmonic = measure("quality of the choice (harmonic charts)", quads, "quality.harmonic.json");
+  const io::Json stretched_quality = measure("quality of the choice (stretch-minimizing charts)", stretched.quads,
+                                             "quality.stretched.json");
+  auto hausdorff = [](const io::Json& q) { return q["distance"]["hausdorff_relative"].get<double>(); };
+  auto sigma = [](const io::Json& q) { return q["angles"]["sigma"].get<double>(); };
+  const bool on_target = std::abs(stretched_quality["quad"]["quads"].get<double>() - target_faces) <=
+                         kTargetTolerance * target_faces;
+  const bool taken = stretched_quality["failures"].empty() && on_target && hausdorff(stretched_quality) < hausdorff(harmonic) &&
+                     sigma(stretched_quality) <= sigma(harmonic) + kStretchAngleCost;
+  char line[240];
+  std::snprintf(line, sizeof line,
+                "stretch-minimizing charts: Hausdorff %.3f %% -> %.3f %%, angle sigma %.2f -> %.2f degrees%s: %s",
+                100 * hausdorff(harmonic), 100 * hausdorff(stretched_quality), sigma(harmonic),
+                sigma(stretched_quality), stretched_quality["failures"].empty() ? "" : ", not valid",
+                taken ? "taken" : "harmonic charts kept");
+  log::info(line);
+  if (!taken) return std::nullopt;
+  return stretched;
+}
+
 // The pipeline on one connected surface `mesh` (read from `input`).
 void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
                            const std::string& input, QuadrangulateReport& report) {
@@ -506,9 +566,14 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   run.stage("fair the choice", "ssq-fair",
             {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
              quads});
-  deliver(run, options, input, quads,
+  const std::optional<Stretched> stretched =
+      options.stretch_rounds > 0 && best->hausdorff > kCloseHausdorff
+          ? stretch_choice(run, options, surface, input, *best, quads, report.target_faces)
+          : std::nullopt;
+  report.stretched = stretched.has_value();
+  deliver(run, options, input, stretched ? stretched->quads : quads,
           "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ", report);
-  run.copy(best->param, run.file("param.json"));
+  run.copy(stretched ? stretched->param : best->param, run.file("param.json"));
 }
 
 // An assembly: each connected component through its own ssq-quadrangulate
@@ -541,6 +606,7 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
                                      "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
                                      "--max-band-pairs", std::to_string(options.max_band_pairs),
                                      "--candidates", std::to_string(options.fine_pairs),
+                                     "--stretch-rounds", std::to_string(options.stretch_rounds),
                                      "--threads", std::to_string(options.threads)};
     if (options.require_valid) args.push_back("--require-valid");
     run.stage("component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) + " (" +
@@ -634,6 +700,7 @@ io::Json to_json(const QuadrangulateReport& report) {
   document["target_patches"] = report.target_patches;
   if (report.density) document["density"] = report.density;
   document["winner"] = report.choice;
+  if (report.components.is_null()) document["stretched"] = report.stretched;
   document["stages"] = stages;
   document["work_folder"] = report.work_folder;
   document["valid"] = report.valid;

@@ -34,6 +34,7 @@ struct QuadrangulateOptions {
   int max_band_pairs = 501;            // most eigenpairs a repeated band search computes; beyond, Weyl's law
   int fine_pairs = 20;                 // eigenpairs nearest the chosen eigenvalue on the full mesh
   int threads = 0;                     // for ssq-select and ssq-quality, and candidates relaxed at once; 0: all cores
+  int stretch_rounds = 3;              // ssq-relax --stretch-rounds for the choice's second try (0: none)
   int preferred_density = 8;           // d × d quads per patch the target is divided by to get a patch count
   // Layouts of smaller patches (layout_densities) tried when no candidate of
   // the previous one is valid, within 2 % Hausdorff distance of the input and
@@ -59,6 +60,7 @@ struct QuadrangulateReport {
   io::Json choice;  // the winning candidate of ssq-select (of the largest component's, for an assembly)
   io::Json components;  // for an assembly: per connected component, its target, work folder, winner and verdict
   std::string work_folder;
+  bool stretched = false;             // the output comes from stretch-minimizing charts of the choice
   bool valid = false;                 // ssq-quality's verdict on the output
   std::vector<std::string> failures;  // its reasons when not valid
 };
