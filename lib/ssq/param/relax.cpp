@@ -274,6 +274,12 @@ std::unique_ptr<Atlas> chart_split(const TriMesh& mesh, const complex::Complex& 
   return nullptr;
 }
 
+// Flipped triangles left once a copy of `atlas` is untangled.
+int folds_left(const Atlas& atlas) {
+  Atlas copy(atlas);
+  return untangle_charts(copy).flipped_after;
+}
+
 // Stretch-minimizing reweighting of the relaxed charts (stretch.h), the
 // complex as relaxed: each round divides the weights by the stretch of the
 // last and solves again; a round is kept when the stretch falls by 0.1 % or
@@ -284,17 +290,12 @@ std::unique_ptr<Atlas> chart_split(const TriMesh& mesh, const complex::Complex& 
 // they did not (the charts open up in the middle of a patch and close in at
 // its corners): the merged edges are reported, not judged, as the grid is
 // sampled from the charts. Returns the rounds kept.
-// Flipped triangles left once a copy of `atlas` is untangled.
-int folds_left(const Atlas& atlas) {
-  Atlas copy(atlas);
-  return untangle_charts(copy).flipped_after;
-}
-
 int reduce_stretch(Snapshot& best, const EdgeWeights& harmonic, ParamSolver& solver, int rounds, RelaxResult& result) {
   constexpr double kSmallestExponent = 0.125;
   const TriMesh& mesh = best.atlas->mesh();
   Stretch current = measure_stretch(*best.atlas);
-  result.stretch_before = current.mean;
+  result.stretch_before = result.stretch_after = current.mean;
+  if (rounds == 0) return 0;
   EdgeWeights weights = harmonic;
   double exponent = 1;
   int best_folds = folds_left(*best.atlas);
@@ -319,7 +320,7 @@ int reduce_stretch(Snapshot& best, const EdgeWeights& harmonic, ParamSolver& sol
     const Stretch next = measure_stretch(*atlas);
     const int folds = folds_left(*atlas);
     const bool better = folds <= best_folds && next.mean < current.mean * (1 - 1e-3);
-    char line[200];
+    char line[256];
     std::snprintf(line, sizeof line,
                   "stretch round %d (exponent %g): L2 stretch %.6g -> %.6g, %d flipped (%d after untangling), %d merged edges%s",
                   kept + 1, exponent, current.mean, next.mean, now.distortion.flipped, folds, now.merged,
