@@ -4,10 +4,10 @@
 #include <map>
 
 #include "param/grid_complex.h"
+#include "remesh/remesh_relaxed.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/param/relax.h"
 #include "ssq/param/stretch.h"
-#include "ssq/remesh/remesh.h"
 
 using namespace ssq;
 
@@ -24,17 +24,6 @@ double area_spread(const mesh::PolygonSoup& quads) {
   for (double a : areas) mean += a / areas.size();
   for (double a : areas) square += (a - mean) * (a - mean) / areas.size();
   return std::sqrt(square) / mean;
-}
-
-remesh::RemeshResult remesh_relaxed(const mesh::TriMesh& mesh, const param::RelaxResult& relaxed, int N) {
-  const auto charts = param::face_charts(*relaxed.atlas);
-  remesh::RemeshInput input;
-  input.complex = &relaxed.relaxed;
-  input.charts = &charts;
-  input.sides = param::side_gluings(*relaxed.atlas);
-  for (int p = 0; p < relaxed.atlas->num_patches(); ++p)
-    for (int k = 0; k < 4; ++k) input.side_forward.push_back(relaxed.atlas->side(p, k).forward);
-  return remesh::remesh(mesh, input, N);
 }
 
 }  // namespace
@@ -71,8 +60,8 @@ TEST_CASE("stretch rounds open a fat torus's charts towards its outer ring and e
   CHECK(stretched.stretch_before == Approx(param::measure_stretch(*harmonic.atlas).mean));
   CHECK(stretched.stretch_after < 0.95 * stretched.stretch_before);
   CHECK(stretched.distortion.flipped == 0);  // after untangling, as the rounds were judged
-  const double harmonic_spread = area_spread(remesh_relaxed(mesh, harmonic, 8).quads);
-  const auto quads = remesh_relaxed(mesh, stretched, 8);
+  const double harmonic_spread = area_spread(test::remesh_relaxed(mesh, harmonic, 8).quads);
+  const auto quads = test::remesh_relaxed(mesh, stretched, 8);
   CHECK(area_spread(quads.quads) < 0.8 * harmonic_spread);
   CHECK(quads.uncovered_samples == 0);
   // Still the torus's 16 × 8 × 8 grid, closed and every vertex of valence 4.

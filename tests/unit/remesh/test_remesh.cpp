@@ -2,6 +2,7 @@
 #include <map>
 
 #include "param/grid_complex.h"
+#include "remesh/remesh_relaxed.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/param/relax.h"
 #include "ssq/remesh/remesh.h"
@@ -13,15 +14,7 @@ namespace {
 remesh::RemeshResult remesh_grid(bool merge, int N) {
   static const auto mesh = mesh::make_torus(40, 40);
   const auto complex = test::torus_grid_complex(mesh, 40, 10, merge);
-  const auto relaxed = param::relax(mesh, complex);
-  const auto charts = param::face_charts(*relaxed.atlas);
-  remesh::RemeshInput input;
-  input.complex = &relaxed.relaxed;
-  input.charts = &charts;
-  input.sides = param::side_gluings(*relaxed.atlas);
-  for (int p = 0; p < relaxed.atlas->num_patches(); ++p)
-    for (int k = 0; k < 4; ++k) input.side_forward.push_back(relaxed.atlas->side(p, k).forward);
-  return remesh::remesh(mesh, input, N);
+  return test::remesh_relaxed(mesh, param::relax(mesh, complex), N);
 }
 
 }  // namespace
