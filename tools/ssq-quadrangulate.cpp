@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app->add_option("--stretch-rounds", options.stretch_rounds,
                   "Rounds of stretch-minimizing reweighting (ssq-relax) for a second try of the chosen complex, "
-                  "taken when valid, nearer the input and its angle sigma at most 1 degree worse; 0: harmonic charts only, as in the paper")
+                  "taken when valid, nearer the input and its angle sigma at most 1 degree worse; 0: harmonic "
+                  "charts only, as in the paper")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   app->add_option("--candidates", options.fine_pairs, "Eigenpairs near the chosen band to consider (§5.4)")

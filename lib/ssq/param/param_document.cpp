@@ -70,7 +70,8 @@ io::Json to_json(const mesh::TriMesh& mesh, const RelaxResult& result, const io:
   doc["mean_value_vertices"] = result.mean_value_vertices;
   doc["unknowns"] = result.unknowns;
   doc["chart_defects"] = result.chart_defects;
-  doc["stretch"] = {{"rounds", result.stretch_rounds}, {"before", result.stretch_before}, {"after", result.stretch_after}};
+  doc["stretch"] = {
+      {"rounds", result.stretch_rounds}, {"before", result.stretch_before}, {"after", result.stretch_after}};
   return doc;
 }
 

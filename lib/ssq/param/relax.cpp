@@ -322,7 +322,8 @@ int reduce_stretch(Snapshot& best, const EdgeWeights& harmonic, ParamSolver& sol
     const bool better = folds <= best_folds && next.mean < current.mean * (1 - 1e-3);
     char line[256];
     std::snprintf(line, sizeof line,
-                  "stretch round %d (exponent %g): L2 stretch %.6g -> %.6g, %d flipped (%d after untangling), %d merged edges%s",
+                  "stretch round %d (exponent %g): L2 stretch %.6g -> %.6g, %d flipped (%d after untangling), "
+                  "%d merged edges%s",
                   kept + 1, exponent, current.mean, next.mean, now.distortion.flipped, folds, now.merged,
                   better ? "" : ": undone");
     log::info(line);

@@ -492,7 +492,8 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
   auto sigma = [](const io::Json& q) { return q["angles"]["sigma"].get<double>(); };
   const bool on_target = std::abs(stretched_quality["quad"]["quads"].get<double>() - target_faces) <=
                          kTargetTolerance * target_faces;
-  const bool taken = stretched_quality["failures"].empty() && on_target && hausdorff(stretched_quality) < hausdorff(harmonic) &&
+  const bool taken = stretched_quality["failures"].empty() && on_target &&
+                     hausdorff(stretched_quality) < hausdorff(harmonic) &&
                      sigma(stretched_quality) <= sigma(harmonic) + kStretchAngleCost;
   char line[240];
   std::snprintf(line, sizeof line,

@@ -68,8 +68,10 @@ TEST_CASE("stretch rounds open a fat torus's charts towards its outer ring and e
   std::map<std::pair<int, int>, int> directed;
   std::map<int, int> valence;
   for (const auto& f : quads.quads.faces)
-    for (int k = 0; k < 4; ++k)
-      if (++directed[{f[k], f[(k + 1) % 4]}] == 1 && !directed.count({f[(k + 1) % 4], f[k]})) ++valence[f[k]], ++valence[f[(k + 1) % 4]];
+    for (int k = 0; k < 4; ++k) {
+      const int a = f[k], b = f[(k + 1) % 4];
+      if (++directed[{a, b}] == 1 && !directed.count({b, a})) ++valence[a], ++valence[b];
+    }
   CHECK(quads.quads.faces.size() == 16u * 64);
   for (const auto& [e, count] : directed) CHECK((count == 1 && directed.count({e.second, e.first}) == 1));
   for (const auto& [v, k] : valence) CHECK(k == 4);
