@@ -711,4 +711,24 @@ bool Atlas::move_node(int from, int to) {
   return true;
 }
 
+ChartJacobian chart_jacobian(const Atlas& atlas, int f) {
+  const TriMesh& mesh = atlas.mesh();
+  const auto q = atlas.face_uv(f);
+  const Eigen::Vector3d p0 = mesh.position(mesh.F()(f, 0)), e1 = mesh.position(mesh.F()(f, 1)) - p0,
+                        e2 = mesh.position(mesh.F()(f, 2)) - p0;
+  ChartJacobian out;
+  out.area = 0.5 * e1.cross(e2).norm();
+  const double l1 = e1.norm();
+  if (!(out.area > 1e-300 && l1 > 0)) return out;
+  // The triangle in its own plane (P) and in the chart (Q): J = Q·P⁻¹.
+  const Eigen::Vector3d x = e1 / l1;
+  const Eigen::Vector3d y = (e2 - e2.dot(x) * x).normalized();
+  Eigen::Matrix2d P, Q;
+  P << l1, e2.dot(x), 0, e2.dot(y);
+  Q.col(0) = q[1] - q[0];
+  Q.col(1) = q[2] - q[0];
+  out.J = Q * P.inverse();
+  return out;
+}
+
 }  // namespace ssq::param

@@ -26,6 +26,7 @@
 // Swapping a vertex into another chart (§5.2.1) is a change of gauge at that
 // vertex; relocating a node (§5.2.2) re-gauges one vertex fan.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,5 +129,14 @@ class Atlas {
   int defects_ = 0;
   int corner_defects_ = 0;  // node corners whose patch has no corner at that node
 };
+
+// The derivative of face f's chart map (surface → its frame), in an
+// orthonormal frame of the face's plane, and the face's surface area; no
+// derivative for a degenerate surface triangle.
+struct ChartJacobian {
+  std::optional<Eigen::Matrix2d> J;
+  double area = 0;
+};
+ChartJacobian chart_jacobian(const Atlas& atlas, int f);
 
 }  // namespace ssq::param

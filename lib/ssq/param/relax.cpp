@@ -23,21 +23,11 @@ Distortion measure_distortion(const Atlas& atlas) {
   Distortion d;
   double total_area = 0, weighted = 0;
   for (int f = 0; f < mesh.num_faces(); ++f) {
-    const auto q = atlas.face_uv(f);
-    const Eigen::Vector3d p0 = mesh.position(mesh.F()(f, 0)), e1 = mesh.position(mesh.F()(f, 1)) - p0,
-                          e2 = mesh.position(mesh.F()(f, 2)) - p0;
-    const double area = 0.5 * e1.cross(e2).norm();
+    const auto [jacobian, area] = chart_jacobian(atlas, f);
     total_area += area;
     double value = kDistortionCap;
-    const double l1 = e1.norm();
-    if (area > 1e-300 && l1 > 0) {
-      const Eigen::Vector3d x = e1 / l1;
-      const Eigen::Vector3d y = (e2 - e2.dot(x) * x).normalized();
-      Eigen::Matrix2d P, Q;
-      P << l1, e2.dot(x), 0, e2.dot(y);
-      Q.col(0) = q[1] - q[0];
-      Q.col(1) = q[2] - q[0];
-      const Eigen::Matrix2d J = Q * P.inverse();
+    if (jacobian) {
+      const Eigen::Matrix2d& J = *jacobian;
       const double det = J.determinant();
       if (det > 0) {
         // Singular values from ‖J‖_F² = σ1² + σ2² and det = σ1σ2.

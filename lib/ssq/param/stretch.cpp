@@ -14,23 +14,10 @@ Stretch measure_stretch(const Atlas& atlas) {
   const int nf = mesh.num_faces();
   std::vector<double> face_stretch(nf, -1), face_area(nf, 0);
   for (int f = 0; f < nf; ++f) {
-    const auto q = atlas.face_uv(f);
-    const Eigen::Vector3d p0 = mesh.position(mesh.F()(f, 0)), e1 = mesh.position(mesh.F()(f, 1)) - p0,
-                          e2 = mesh.position(mesh.F()(f, 2)) - p0;
-    face_area[f] = 0.5 * e1.cross(e2).norm();
-    const double l1 = e1.norm();
-    if (face_area[f] <= 1e-300 || l1 <= 0) continue;
-    // The surface triangle in its own plane (P) and in the chart (Q): the
-    // chart-to-surface Jacobian is P·Q⁻¹.
-    const Eigen::Vector3d x = e1 / l1, y = (e2 - e2.dot(x) * x).normalized();
-    Eigen::Matrix2d P, Q;
-    P << l1, e2.dot(x), 0, e2.dot(y);
-    Q.col(0) = q[1] - q[0];
-    Q.col(1) = q[2] - q[0];
-    const double det = Q.determinant();
-    if (!(det > 1e-300)) continue;
-    const Eigen::Matrix2d J = P * Q.inverse();
-    face_stretch[f] = std::sqrt(J.squaredNorm() / 2);
+    const auto [jacobian, area] = chart_jacobian(atlas, f);
+    face_area[f] = area;
+    // The chart-to-surface map's derivative is the inverse of the chart map's.
+    if (jacobian && jacobian->determinant() > 0) face_stretch[f] = std::sqrt(jacobian->inverse().squaredNorm() / 2);
   }
   // A triangle squeezed to almost nothing in its chart has an unbounded
   // stretch that would decide the mean alone: capped at 10 times the median.
