@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ssq/complex/quasi_dual.h"
 #include "ssq/mesh/fingerprint.h"
@@ -12,6 +13,13 @@
 
 namespace ssq::select {
 namespace {
+
+// Eigenvalues closer than this fraction of the candidates' mean spacing are
+// one value split by a slight asymmetry (a torus of revolution with noise of
+// 0.3 % of its radius: pairs 0.2 % apart, the next pair 3.5 % away). Two
+// distinct eigenvalues of an asymmetric shape come this close rarely: level
+// repulsion makes a gap under a tenth of the mean about 1 % likely.
+constexpr double kRepeatedEigenvalue = 0.1;
 
 struct Work {
   Candidate candidate;
@@ -31,6 +39,16 @@ bool has_valence_two_node(const complex::Complex& c) {
   for (int valence : c.node_valences())
     if (valence < 3) return true;
   return false;
+}
+
+// Whether two complexes of one kind come from one (nearly) repeated
+// eigenvalue, `spacing` being the candidates' mean eigenvalue spacing, with
+// the same critical structure: on a symmetric shape, one is the other turned
+// by the symmetry.
+bool is_rotated_copy(const Work& a, const Work& b, double spacing) {
+  return a.candidate.kind == b.candidate.kind && a.candidate.nodes == b.candidate.nodes &&
+         a.candidate.patches == b.candidate.patches && a.candidate.irregular_nodes == b.candidate.irregular_nodes &&
+         std::abs(a.candidate.eigenvalue - b.candidate.eigenvalue) <= kRepeatedEigenvalue * spacing;
 }
 
 }  // namespace
@@ -117,6 +135,24 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
       };
       for (auto& list : by_kind)
         std::stable_sort(list.begin(), list.end(), [&](int a, int b) { return closeness(a) < closeness(b); });
+    }
+    // A symmetric shape's repeated eigenvalue (a torus of revolution: g(φ)
+    // cos kθ and g(φ) sin kθ) gives complexes that are rotations of each
+    // other; relaxing both would spend a place on the same layout, so later
+    // copies go after the rest (a torus with R / r = 5: its well-shaped
+    // quasi-dual was crowded out by copies of sheared layouts).
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    for (const Work& w : work) lowest = std::min(lowest, w.candidate.eigenvalue), highest = std::max(highest, w.candidate.eigenvalue);
+    const double spacing = vectors.size() > 1 ? (highest - lowest) / static_cast<double>(vectors.size() - 1) : 0.0;
+    for (auto& list : by_kind) {
+      std::vector<int> firsts, copies;
+      for (int i : list) {
+        const bool copy = std::any_of(firsts.begin(), firsts.end(),
+                                      [&](int j) { return is_rotated_copy(work[i], work[j], spacing); });
+        (copy ? copies : firsts).push_back(i);
+      }
+      firsts.insert(firsts.end(), copies.begin(), copies.end());
+      list = firsts;
     }
     for (std::size_t k = 0; k < std::max(by_kind[0].size(), by_kind[1].size()); ++k)
       for (const auto& list : by_kind)

@@ -2,11 +2,14 @@
 // complexes with valence-2 nodes after all others.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "morse/morse_fixtures.h"
+#include "remesh/remesh_relaxed.h"
 #include "ssq/complex/quasi_dual.h"
 #include "ssq/mesh/generate.h"
 #include "ssq/morse/morse_smale.h"
+#include "ssq/quality/quad_quality.h"
 #include "ssq/select/select_complex.h"
 
 using namespace ssq;
@@ -77,4 +80,47 @@ TEST_CASE("with a patch target, primal and quasi-dual complexes share the places
     if (c.relaxed) ++(c.kind == complex::ComplexKind::Dual ? dual : primal);
   REQUIRE(primal == 2);
   REQUIRE(dual == 2);
+}
+
+TEST_CASE("on a torus of revolution, rotated copies do not crowd out the well-shaped layout", "[select]") {
+  // R / r = 5: the lowest pairs are cos kθ, sin kθ (constant round the tube)
+  // and g(φ) cos kθ, g(φ) sin kθ; each pair's complexes are the same layout
+  // turned about the axis. With copies taking places, the places went to
+  // sheared layouts (the winner's quads had an angle σ of 41°); the quasi-dual
+  // of a tube mode with four extrema round the ring has rectangular patches.
+  const mesh::TriMesh exact = mesh::make_torus(60, 30, 1.0, 0.2);
+  // The same with noise of 0.3 % of its tube radius: each pair is split by
+  // about 0.2 %, a tenth of its gap to the next.
+  mesh::Vertices noisy = exact.V();
+  for (int v = 0; v < noisy.rows(); ++v)
+    for (int k = 0; k < 3; ++k) noisy(v, k) += 6e-4 * std::sin(12.9898 * v + 78.233 * k);
+  const bool with_noise = GENERATE(false, true);
+  const mesh::TriMesh torus = with_noise ? mesh::TriMesh(noisy, exact.F()) : exact;
+  INFO((with_noise ? "with noise" : "exact"));
+  const spectral::EigenFile eigs = test::smallest_eigen_file(torus, 21);
+  select::SelectOptions options;
+  for (int i = 1; i <= 20; ++i) options.vectors.push_back(i);
+  options.threads = 2;
+  options.target_patches = 17;
+  const select::Selection selection = select::select_complex(torus, eigs, "torus eigs", options);
+  std::vector<select::Candidate> relaxed;
+  for (const select::Candidate& c : selection.ranking)
+    if (c.relaxed) relaxed.push_back(c);
+  REQUIRE(relaxed.size() == 8);
+  for (std::size_t i = 0; i < relaxed.size(); ++i)
+    for (std::size_t j = i + 1; j < relaxed.size(); ++j) {
+      INFO("vectors " << relaxed[i].vector << " and " << relaxed[j].vector);
+      const bool same_kind = relaxed[i].kind == relaxed[j].kind;
+      const bool same_layout = relaxed[i].patches == relaxed[j].patches && relaxed[i].nodes == relaxed[j].nodes;
+      const bool same_value = std::abs(relaxed[i].eigenvalue - relaxed[j].eigenvalue) <= 0.01 * relaxed[i].eigenvalue;
+      CHECK_FALSE((same_kind && same_layout && same_value));
+    }
+
+  const param::RelaxResult winner = param::relax(torus, selection.winner);
+  const remesh::RemeshResult quads = test::remesh_relaxed(torus, winner, 8);
+  const quality::QualityReport report = quality::measure_quality(torus, quads.quads);
+  INFO("winner: vector " << selection.ranking.front().vector << ", angle sigma " << report.angle_sigma);
+  REQUIRE(report.valid());
+  REQUIRE(report.extraordinary_vertices == 0);
+  CHECK(report.angle_sigma < 10);
 }
