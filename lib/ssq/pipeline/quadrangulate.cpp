@@ -256,7 +256,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
                                  {surface, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
                                   "0", "--threads", std::to_string(context.threads), "-o", attempt.quads});
     // A parameterization that cannot be sampled (a patch relaxed away to no
-    // triangle of its own): this candidate only.
+    // triangle of its own, or with a slit to a node of valence 1): this candidate only.
     if (remesh.status == kExitDataError) return out;
     run.require_success(remesh);
     run.require_success(step("quality (candidate " + std::to_string(r + 1) + ")", "ssq-quality",

@@ -17,6 +17,15 @@ RemeshResult remesh(const mesh::TriMesh& mesh, const RemeshInput& input, int den
   const complex::Complex& c = *input.complex;
   const int N = density;
   const int num_patches = static_cast<int>(c.patches.size());
+  // An arc on two sides of one patch is a slit into it, ending at a node of
+  // valence 1 (a sphere's lowest harmonics can give one): the corner quad
+  // there would have both its side neighbours on that one arc, one vertex twice.
+  for (int p = 0; p < num_patches; ++p)
+    for (int k = 0; k < 4; ++k)
+      for (int l = k + 1; l < 4; ++l)
+        if (c.patches[p].arcs[k] == c.patches[p].arcs[l])
+          throw InputError("patch " + std::to_string(p) + " has arc " + std::to_string(c.patches[p].arcs[k]) +
+                           " on two of its sides (a node of valence 1): its grid would fold onto itself");
   const param::ChartLocator locator(mesh, *input.charts, input.sides);
   for (int p = 0; p < num_patches; ++p)
     if (!locator.covered(p)) throw InputError("patch " + std::to_string(p) + " has no triangle in its chart");

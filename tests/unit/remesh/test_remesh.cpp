@@ -1,11 +1,14 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <map>
 
 #include "param/grid_complex.h"
 #include "remesh/remesh_relaxed.h"
 #include "ssq/mesh/generate.h"
+#include "ssq/morse/morse_smale.h"
 #include "ssq/param/relax.h"
 #include "ssq/remesh/remesh.h"
+#include "ssq/util/errors.h"
 
 using namespace ssq;
 
@@ -50,4 +53,21 @@ TEST_CASE("remeshing a torus grid complex gives a closed all-valence-4 quad mesh
 TEST_CASE("the density for a target face count", "[remesh]") {
   CHECK(remesh::density_for_faces(1280, 20) == 8);
   CHECK(remesh::density_for_faces(1, 20) == 1);
+}
+
+TEST_CASE("a patch with one arc on two sides (a node of valence 1) is refused, not remeshed into a folded grid", "[remesh]") {
+  // f = 1 − x² + 0.3 y on the sphere: minima near (±1, 0, 0), a maximum near
+  // (0, 1, 0) and a saddle near (0, −1, 0), whose descending lines end one at
+  // each minimum: two patches, each with a slit to its minimum.
+  const mesh::TriMesh sphere = mesh::make_icosphere(3);
+  std::vector<double> f(sphere.num_vertices());
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    const Eigen::Vector3d p = sphere.position(v);
+    f[v] = 1 - p.x() * p.x() + 0.3 * p.y();
+  }
+  const complex::Complex c = morse::morse_smale_complex(sphere, f);
+  const std::vector<int> valence = c.node_valences();
+  REQUIRE(std::count(valence.begin(), valence.end(), 1) == 2);
+  const param::RelaxResult relaxed = param::relax(sphere, c);
+  REQUIRE_THROWS_AS(test::remesh_relaxed(sphere, relaxed, 4), InputError);
 }
