@@ -25,7 +25,8 @@ class Collapser {
  public:
   Collapser(const mesh::TriMesh& mesh, const SimplifyOptions& options)
       : options_(options),
-        positions_(mesh.V()),
+        origin_(0.5 * (mesh.V().colwise().minCoeff() + mesh.V().colwise().maxCoeff())),
+        positions_(mesh.V().rowwise() - origin_),
         faces_(mesh.F()),
         face_alive_(mesh.num_faces(), 1),
         vertex_alive_(mesh.num_vertices(), 1),
@@ -71,7 +72,7 @@ class Collapser {
       if (vertex_alive_[v]) new_index[v] = count++;
     mesh::Vertices V(count, 3);
     for (std::size_t v = 0; v < vertex_alive_.size(); ++v)
-      if (vertex_alive_[v]) V.row(new_index[v]) = positions_.row(static_cast<int>(v));
+      if (vertex_alive_[v]) V.row(new_index[v]) = positions_.row(static_cast<int>(v)) + origin_;
     std::vector<int> kept;
     for (int f = 0; f < faces_.rows(); ++f)
       if (face_alive_[f]) kept.push_back(f);
@@ -103,8 +104,9 @@ class Collapser {
     const Eigen::Vector3d b = q.topRightCorner<3, 1>();
     Candidate c{0, u, v, stamp_[u], stamp_[v], Eigen::Vector3d::Zero()};
     // The optimal point when A is well conditioned; otherwise the best of the ends and the midpoint.
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(A);
-    const double smallest = svd.singularValues()(2), largest = svd.singularValues()(0);
+    // A is symmetric positive semi-definite: its eigenvalues are its singular values.
+    const Eigen::Vector3d spectrum = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A, Eigen::EigenvaluesOnly).eigenvalues();
+    const double smallest = std::max(0.0, spectrum(0)), largest = spectrum(2);
     bool placed = false;
     if (largest > 0 && smallest > 1e-8 * largest) {
       Eigen::Vector3d p = -A.ldlt().solve(b);
@@ -208,6 +210,11 @@ class Collapser {
 
   SimplifyOptions options_;
   double min_cos_;
+  // Positions are kept relative to the bounding box's centre: a quadric's
+  // plane offsets grow with the distance from the origin and its errors are
+  // differences of their squares (a mesh 10^4 away lost the digits that order
+  // the collapses, and simplified differently from the same mesh at the origin).
+  Eigen::RowVector3d origin_;
   mesh::Vertices positions_;
   mesh::Faces faces_;
   std::vector<char> face_alive_, vertex_alive_;

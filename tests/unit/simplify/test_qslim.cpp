@@ -65,3 +65,19 @@ TEST_CASE("QSlim on the shared meshes keeps genus at 1000 vertices", "[simplify]
     check_simplified(fine, std::min(1000, fine.num_vertices() / 2));
   }
 }
+
+TEST_CASE("QSlim works as well far from the origin", "[simplify]") {
+  // Quadric errors are differences of squared plane offsets, which grow with
+  // the distance from the origin: spot moved to map coordinates (5·10^6
+  // units away) had every collapse cost rounded to 0, and simplified at random.
+  const mesh::TriMesh spot = io::load_mesh(test::test_data("spot.obj"));
+  const Eigen::RowVector3d offset(3e5, 5e6, 120);
+  const mesh::TriMesh moved(mesh::Vertices(spot.V().rowwise() + offset), spot.F());
+  simplify::SimplifyOptions options;
+  options.target_vertices = 1000;
+  const auto here = simplify::simplify_qslim(spot, options);
+  const auto there = simplify::simplify_qslim(moved, options);
+  REQUIRE(there.mesh.num_vertices() == here.mesh.num_vertices());
+  // Ties of cost broken by rounding lead to other collapses, but as good ones.
+  CHECK(there.max_quadric_error == Approx(here.max_quadric_error).epsilon(0.1));
+}
