@@ -14,8 +14,8 @@ candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
  - unless the choice ended the search (valid, within 1 %, on target: the
    rest of its batch ran but was not considered), none of the choice's own
    layout that ranks the same so far, from a bijective parameterization if
-   the choice's is, is closer to the input than the choice was before its
-   final fairing.
+   the choice's is, has quads of a smaller angle sigma than the choice had
+   before its final fairing.
 """
 import glob
 import json
@@ -48,6 +48,7 @@ def main(folder):
             "valid": q["valid"],
             "remoteness": remoteness(q),
             "hausdorff": q["distance"]["hausdorff_relative"],
+            "angle_sigma": q["angles"]["sigma"],
             "on_target": abs(q["quad"]["quads"] - target) <= 0.15 * target,
             "bijective": p["distortion"]["flipped_triangles"] == 0 and p["merged_edges"] == 0 and p["chart_defects"] == 0,
             "chosen": open(param).read() == chosen,
@@ -63,9 +64,10 @@ def main(folder):
         final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"]
         alike = (not final and c["layout"] == choice["layout"] and rank(c) == rank(choice) and
                  (c["bijective"] or not choice["bijective"]))
-        if alike and c["hausdorff"] < choice["hausdorff"]:
-            sys.exit(f"{c['file']} is valid, ranks as high and is closer to the input than the choice {choice['file']}")
-    print(f"choice {choice['file']}: remoteness {choice['remoteness']}, Hausdorff {choice['hausdorff']:.4f}")
+        if alike and c["angle_sigma"] < choice["angle_sigma"]:
+            sys.exit(f"{c['file']} is valid, ranks as high and has better angles than the choice {choice['file']}")
+    print(f"choice {choice['file']}: remoteness {choice['remoteness']}, Hausdorff {choice['hausdorff']:.4f}, "
+          f"angle sigma {choice['angle_sigma']:.2f}")
 
 
 if __name__ == "__main__":

@@ -83,8 +83,8 @@ else
 fi
 echo "spot: valid $valid, --require-valid exit $status"
 # Unless the result is valid and within 1 % of the input (which ends the
-# search), no valid candidate tried that ranks as high otherwise is closer to
-# the input than the choice (tests/cli/driver_choice.py).
+# search), no valid candidate tried that ranks as high otherwise has quads of
+# a smaller angle sigma than the choice (tests/cli/driver_choice.py).
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" spotwork >/dev/null || fail "the choice among spot's candidates"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj

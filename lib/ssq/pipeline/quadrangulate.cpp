@@ -167,6 +167,7 @@ struct Attempt {
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
   long defects = 0;                // flipped faces + inverted corners
   double hausdorff = 0;            // relative to the bounding-box diagonal
+  double angle_sigma = 0;          // of the quads' corner angles, degrees (unfaired)
   bool on_target = false;          // quads within ±15 % of the target
   // Closeness to the input in steps of a factor kRemotenessStep: 0 within
   // kFaithfulHausdorff, 1 within twice that, 2 within 4 times, ... Candidates
@@ -187,9 +188,9 @@ struct Attempt {
   // Good enough not to try layouts of smaller patches.
   bool acceptable() const { return failed_checks == 0 && near() && on_target; }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), !bijective, defects, hausdorff) <
+    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), !bijective, defects, angle_sigma) <
            std::make_tuple(other.failed_checks, !other.near(), !other.on_target, other.remoteness(), !other.bijective,
-                           other.defects, other.hausdorff);
+                           other.defects, other.angle_sigma);
   }
   // Across layouts: one of smaller patches replaces the preferred one only for
   // what that lacks (validity, nearness, the target, a step of closeness,
@@ -265,6 +266,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     attempt.quality = io::read_document(attempt.quality_file, "quality");
     attempt.failed_checks = attempt.quality["failures"].size();
     attempt.hausdorff = attempt.quality["distance"]["hausdorff_relative"].get<double>();
+    attempt.angle_sigma = attempt.quality["angles"]["sigma"].get<double>();
     attempt.on_target = std::abs(attempt.quality["quad"]["quads"].get<double>() - context.target_faces) <=
                         kTargetTolerance * context.target_faces;
     attempt.defects = attempt.quality["flipped_faces"].get<long>() +
@@ -404,7 +406,9 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // ±15 % of the face target wins, else the one failing fewest checks, within
   // 2 % if any, on target if any, closest by steps (Attempt::remoteness),
   // from a bijective parameterization if any, with the fewest flipped faces
-  // and inverted corners, then the closest (the earlier candidate on a tie).
+  // and inverted corners, then the one of smallest angle σ (the earlier
+  // candidate on a tie): within a step of closeness, angles tell quads apart
+  // more than the distance does (spot: 1.45 % at 21.9°, or 1.71 % at 15.2°).
   // Candidates run a batch of --threads at a time; the choice is made in
   // ranking order, so it does not depend on the batch size.
   const io::Json& ranking = selection["ranking"];
