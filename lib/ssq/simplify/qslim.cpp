@@ -21,11 +21,24 @@ struct Candidate {
   bool operator>(const Candidate& o) const { return std::tie(cost, u, v) > std::tie(o.cost, o.u, o.v); }
 };
 
+// The bounding box's centre rounded to a multiple of the smallest power of two
+// at least the box's diagonal: a far mesh is brought near the origin by a
+// shift that subtracts exactly, and a mesh already near it (every centre
+// coordinate within half that power) is not moved at all.
+Eigen::RowVector3d working_origin(const mesh::Vertices& V) {
+  const Eigen::RowVector3d lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
+  const double diagonal = (hi - lo).norm();
+  if (!(diagonal > 0)) return Eigen::RowVector3d::Zero();
+  const double step = std::exp2(std::ceil(std::log2(diagonal)));
+  const Eigen::RowVector3d centre = 0.5 * (lo + hi);
+  return (centre / step).array().round().matrix() * step;
+}
+
 class Collapser {
  public:
   Collapser(const mesh::TriMesh& mesh, const SimplifyOptions& options)
       : options_(options),
-        origin_(0.5 * (mesh.V().colwise().minCoeff() + mesh.V().colwise().maxCoeff())),
+        origin_(working_origin(mesh.V())),
         positions_(mesh.V().rowwise() - origin_),
         faces_(mesh.F()),
         face_alive_(mesh.num_faces(), 1),
@@ -210,10 +223,9 @@ class Collapser {
 
   SimplifyOptions options_;
   double min_cos_;
-  // Positions are kept relative to the bounding box's centre: a quadric's
-  // plane offsets grow with the distance from the origin and its errors are
-  // differences of their squares (a mesh 10^4 away lost the digits that order
-  // the collapses, and simplified differently from the same mesh at the origin).
+  // Positions are kept relative to working_origin: a quadric's plane offsets
+  // grow with the distance from the origin and its errors are differences of
+  // their squares (spot 5·10^6 units away had every cost rounded to 0).
   Eigen::RowVector3d origin_;
   mesh::Vertices positions_;
   mesh::Faces faces_;
