@@ -9,17 +9,21 @@
 source "$(dirname "$0")/lib.sh"
 
 noisy() {
-  awk 'BEGIN { srand(7) } /^v / { printf "v %.9g %.9g %.9g\n", $2 + 0.006 * (rand() - 0.5), $3 + 0.006 * (rand() - 0.5), $4 + 0.006 * (rand() - 0.5); next } { print }' "$1"
+  awk 'BEGIN { srand(7) }
+       /^v / { printf "v %.9g %.9g %.9g\n", $2 + 0.006 * (rand() - 0.5), $3 + 0.006 * (rand() - 0.5),
+               $4 + 0.006 * (rand() - 0.5); next }
+       { print }' "$1"
 }
 for minor_radius in 0.2 0.3 0.35; do
   ssq-generate -q torus --major 60 --minor 30 --minor-radius $minor_radius -o exact.$minor_radius.obj
   noisy exact.$minor_radius.obj >noisy.$minor_radius.obj
   for shape in exact noisy; do
     mesh=$shape.$minor_radius.obj
-    ssq-quadrangulate -q $mesh -o $mesh.quads.obj --keep work.$mesh 2>/dev/null || fail "$mesh: ssq-quadrangulate failed"
+    ssq-quadrangulate -q $mesh -o $mesh.quads.obj --keep work.$mesh 2>/dev/null ||
+      fail "$mesh: ssq-quadrangulate failed"
     jq -r --arg mesh "$mesh" --slurpfile p work.$mesh/pipeline.json \
-      '"\($mesh): \(.quad.quads) quads, \(.valence.extraordinary) extraordinary, angle sigma \(.angles.sigma), vector \($p[0].winner.vector) \($p[0].winner.kind)"' \
-      work.$mesh/quality.json
+      '"\($mesh): \(.quad.quads) quads, \(.valence.extraordinary) extraordinary, angle sigma \(.angles.sigma)," +
+       " vector \($p[0].winner.vector) \($p[0].winner.kind)"' work.$mesh/quality.json
     jq -e '.valid and .valence.extraordinary == 0 and .angles.sigma < 8' work.$mesh/quality.json >/dev/null ||
       fail "$mesh: $(jq -c '[.valid, .valence.extraordinary, .angles.sigma]' work.$mesh/quality.json)"
   done

@@ -142,7 +142,10 @@ Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& e
     // copies go after the rest (a torus with R / r = 5: its well-shaped
     // quasi-dual was crowded out by copies of sheared layouts).
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-    for (const Work& w : work) lowest = std::min(lowest, w.candidate.eigenvalue), highest = std::max(highest, w.candidate.eigenvalue);
+    for (const Work& w : work) {
+      lowest = std::min(lowest, w.candidate.eigenvalue);
+      highest = std::max(highest, w.candidate.eigenvalue);
+    }
     const double spacing = vectors.size() > 1 ? (highest - lowest) / static_cast<double>(vectors.size() - 1) : 0.0;
     for (auto& list : by_kind) {
       std::vector<int> firsts, copies;

@@ -118,7 +118,8 @@ class Collapser {
     Candidate c{0, u, v, stamp_[u], stamp_[v], Eigen::Vector3d::Zero()};
     // The optimal point when A is well conditioned; otherwise the best of the ends and the midpoint.
     // A is symmetric positive semi-definite: its eigenvalues are its singular values.
-    const Eigen::Vector3d spectrum = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A, Eigen::EigenvaluesOnly).eigenvalues();
+    const Eigen::Vector3d spectrum =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A, Eigen::EigenvaluesOnly).eigenvalues();
     const double smallest = std::max(0.0, spectrum(0)), largest = spectrum(2);
     bool placed = false;
     if (largest > 0 && smallest > 1e-8 * largest) {

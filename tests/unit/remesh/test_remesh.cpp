@@ -55,7 +55,8 @@ TEST_CASE("the density for a target face count", "[remesh]") {
   CHECK(remesh::density_for_faces(1, 20) == 1);
 }
 
-TEST_CASE("a patch with one arc on two sides (a node of valence 1) is refused, not remeshed into a folded grid", "[remesh]") {
+TEST_CASE("a patch with one arc on two sides (a node of valence 1) is refused, not remeshed into a folded grid",
+          "[remesh]") {
   // f = 1 − x² + 0.3 y on the sphere: minima near (±1, 0, 0), a maximum near
   // (0, 1, 0) and a saddle near (0, −1, 0), whose descending lines end one at
   // each minimum: two patches, each with a slit to its minimum.
