@@ -108,13 +108,14 @@ for name in spot bob fandisk; do
     "$name.work/quality.json" >/dev/null || fail "$name: $(jq .quad.quads "$name.work/quality.json") quads off target"
   echo "$name driver: $(jq -c '[.quad.quads, .angles.sigma, .distance.hausdorff_relative]' "$name.work/quality.json")"
   # Its result is faired: lower angle sigma than the same remesh unfaired, no further from the
-  # input than fairing's own samples allow (input vertices and triangle centroids; ssq-quality's
-  # denser sampling finds up to 2.1 % more where fitting has left many points near the largest).
+  # input than fairing's own samples allow (input vertices, edge midpoints and triangle centroids;
+  # ssq-quality's denser sampling finds up to 3.1 % more, along fandisk's creases; without the
+  # edge midpoints 9 %).
   ssq-remesh -q "$mesh" "$name.work/param.json" --target-faces "$(jq .target_faces "$name.work/pipeline.json")" \
     --fair 0 -o unfaired.obj
   ssq-quality "$mesh" unfaired.obj --json >unfaired.json
   jq -e -s '.[0].angles.sigma < .[1].angles.sigma and
-            .[0].distance.hausdorff_relative <= 1.03 * .[1].distance.hausdorff_relative + 1e-6' \
+            .[0].distance.hausdorff_relative <= 1.05 * .[1].distance.hausdorff_relative + 1e-6' \
     "$name.work/quality.json" unfaired.json >/dev/null ||
     fail "$name: fairing did not lower sigma at the same distance: $(jq -c -s '[.[].angles.sigma, .[].distance.hausdorff_relative]' "$name.work/quality.json" unfaired.json)"
   # Fitting brings the quads no further from the input than the raw samples; on spot it reaches

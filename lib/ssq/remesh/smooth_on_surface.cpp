@@ -253,6 +253,12 @@ class QuadsOnSurface {
     for (int f = 0; f < surface.num_faces(); ++f)
       points[nv + f] = (surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) +
                         surface.position(surface.F()(f, 2))) / 3.0;
+    // Edge midpoints too: on a crease (a CAD part's sharp edge) the input's
+    // farthest points lie along its edges, between vertices and away from
+    // every centroid (fandisk: 9 % further after fairing without them).
+    for (int h = 0; h < surface.num_halfedges(); ++h)
+      if (surface.tail(h) < surface.head(h))
+        points.push_back(0.5 * (surface.position(surface.tail(h)) + surface.position(surface.head(h))));
     std::vector<int> nearest(points.size());
     util::parallel_for(
         static_cast<long>(points.size()), threads_,

@@ -49,7 +49,7 @@ struct SmoothingResult {
 SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps,
                                   int threads = 1, double step = 0.5);
 
-// Fitting: where a quad, or an input vertex or face centroid answering to it,
+// Fitting: where a quad, or an input vertex, edge midpoint or face centroid answering to it,
 // lies further than 0.2 × the quad's mean edge length from the other surface
 // (a horn tip or a crease the grid steps over, not the sagitta of sampling a
 // smooth surface), each vertex of that quad (in block order, below) tries to move onto
@@ -92,7 +92,7 @@ FittingResult fit_to_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& qu
 // lowest of them stretched 1.8 times (over-relaxation), if it also does — the
 // lowest is made that keeps the quads close to the input both ways: no quad's edge midpoints, split
 // diagonal midpoint or triangle centroids (split as ssq-quality splits them)
-// further from the surface, and no input vertex or face centroid (each
+// further from the surface, and no input vertex, edge midpoint or face centroid (each
 // answering to its nearest quad) further from the quads, than before or
 // than 0.2 × the mean edge length at the vertex — the latter never beyond the
 // furthest such distance before fairing, so the Hausdorff distance ssq-quality
