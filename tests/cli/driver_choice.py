@@ -5,7 +5,9 @@ usage: driver_choice.py FOLDER
 
 Each candidate K of a layout left param.K.json and, if it was remeshed,
 quality.K.json, in FOLDER (the first layout) or FOLDER/layout.D/. The choice
-is the candidate whose parameterization param.json is. Asserts, for valid
+is the candidate whose quads the driver faired (the "fair the choice" stage
+of pipeline.json; param.json is that candidate's parameterization, or the
+second try's with stretch-minimizing charts). Asserts, for valid
 candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
  - none is within 2 % of the bounding-box diagonal of the input when the
    choice is not, within ±15 % of the face target when the choice is not,
@@ -34,8 +36,11 @@ def rank(candidate):
 
 
 def main(folder):
-    target = json.load(open(os.path.join(folder, "pipeline.json")))["target_faces"]
-    chosen = open(os.path.join(folder, "param.json")).read()
+    pipeline = json.load(open(os.path.join(folder, "pipeline.json")))
+    target = pipeline["target_faces"]
+    faired = next(s for s in pipeline["stages"] if s["name"] == "fair the choice")["command"][2]
+    number = os.path.basename(faired).split(".")[1]
+    chosen = os.path.realpath(os.path.join(os.path.dirname(faired), "param.%s.json" % number))
     candidates = []
     for param in sorted(glob.glob(folder + "/param.[0-9]*.json") + glob.glob(folder + "/layout.*/param.[0-9]*.json")):
         quality_file = param.replace("param.", "quality.")
@@ -51,11 +56,11 @@ def main(folder):
             "angle_sigma": q["angles"]["sigma"],
             "on_target": abs(q["quad"]["quads"] - target) <= 0.15 * target,
             "bijective": p["distortion"]["flipped_triangles"] == 0 and p["merged_edges"] == 0 and p["chart_defects"] == 0,
-            "chosen": open(param).read() == chosen,
+            "chosen": os.path.realpath(param) == chosen,
         })
     choice = next((c for c in candidates if c["chosen"]), None)
     if choice is None:
-        sys.exit("param.json is none of the candidates' parameterizations")
+        sys.exit(f"the faired quads {faired} are none of the remeshed candidates'")
     for c in candidates:
         if not c["valid"]:
             continue
