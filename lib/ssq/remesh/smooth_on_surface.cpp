@@ -28,6 +28,19 @@ constexpr int kRadius = 2;
 constexpr int kRegionRadii[] = {2, 4, 8};
 constexpr int kRegionIterations = 10;
 constexpr int kRegionRounds = 3;
+// A harmonic chart maps the 360°/k of surface around a node of valence k
+// onto 4 right-angled corners, like z ↦ z^(k/4) near it: at valence 8 the
+// grid's first ring lands sqrt(1/N) of the way along the arcs instead of
+// 1/N, and its quads reach across the surface (3holes at eigenvector 32,
+// primal: the node's edges 7 times the median edge, its quads 4.5 % of the
+// diagonal off the input; smoothed, 1.7 %). Spokes this many times the
+// edges one ring out are shortened (1.25 and 2 gave the same in issue 4's
+// sweep), by smoothing the vertices within these radii of the node (also
+// 6 and 8 made eight's primal complex at eigenvector 32 valid, 5.6 -> 0.5 %,
+// but the driver's bunny 0.38 -> 0.81 % and its wheel 0.44 -> 1.9 %: a
+// smoothed region that wide slides off features).
+constexpr double kLongSpokes = 1.5;
+constexpr int kSpokeRadii[] = {2, 3, 4};
 constexpr double kRightAngle = 1.5707963267948966;
 constexpr double kDegrees = 57.29577951308232;
 // Fairing may bring a quad or an input point this far from the other surface,
@@ -603,12 +616,41 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
     }
   };
 
+  // The vertices of `region` (and no other) take kRegionIterations
+  // Gauss–Seidel steps towards their neighbours' mean in the tangent plane,
+  // projected onto the surface; kept when accept(defects before, after) of
+  // the quads around them says so, undone otherwise.
+  auto smooth_region = [&](const std::vector<int>& region, const auto& accept) {
+    std::vector<int> faces;
+    for (int v : region) faces.insert(faces.end(), on.incident(v).begin(), on.incident(v).end());
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    long before = 0;
+    for (int f : faces) before += face_defects[f];
+    std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> saved;
+    for (int v : region) saved.emplace_back(on.position(v), on.normal(v));
+    // Tangential steps: steps to the mean itself let a whole region slide
+    // off a horn and cut it off (spot, eigenfunction 32: Hausdorff 1.0 -> 7.3 %).
+    for (int iteration = 0; iteration < kRegionIterations; ++iteration)
+      for (int v : region)
+        if (!on.neighbours(v).empty()) on.move(v, on.position(v), on.step_to_mean(v));
+    std::vector<int> after_defects(faces.size());
+    long after = 0;
+    for (std::size_t i = 0; i < faces.size(); ++i) after += after_defects[i] = on.shape_of({faces[i]}).defects;
+    if (accept(before, after)) {
+      for (std::size_t i = 0; i < faces.size(); ++i) face_defects[faces[i]] = after_defects[i];
+      result.moves += static_cast<long>(region.size());
+      return true;
+    }
+    for (std::size_t i = 0; i < region.size(); ++i) on.place(region[i], saved[i].first, saved[i].second);
+    return false;
+  };
+
   // Where single moves are stuck (each would make a defect worse before the
   // next could mend it: a quad stretched over a tip, a collapsed edge), the
-  // vertices within r edges of a cluster of defects move together, by
-  // kRegionIterations Gauss–Seidel steps towards their neighbours' mean in
-  // the tangent plane, projected onto the surface, the rest fixed; kept when the quads around them have fewer
-  // defects, for the smallest r of kRegionRadii that does it.
+  // vertices within r edges of a cluster of defects are smoothed together,
+  // the rest fixed; kept when the quads around them have fewer defects, for
+  // the smallest r of kRegionRadii that does it.
   auto region_moves = [&] {
     long mended = 0;
     std::vector<char> done(face_defects.size(), 0);
@@ -624,37 +666,51 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
               done[f] = 1;
               cluster.push_back(f);
             }
-      for (int radius : kRegionRadii) {
-        const std::vector<int> region = vertices_near(cluster, radius);
-        std::vector<int> faces;
-        for (int v : region) faces.insert(faces.end(), on.incident(v).begin(), on.incident(v).end());
-        std::sort(faces.begin(), faces.end());
-        faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-        long before = 0;
-        for (int f : faces) before += face_defects[f];
-        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> saved;
-        for (int v : region) saved.emplace_back(on.position(v), on.normal(v));
-        // Tangential steps: steps to the mean itself let a whole region slide
-        // off a horn and cut it off (spot, eigenfunction 32: Hausdorff 1.0 -> 7.3 %).
-        for (int iteration = 0; iteration < kRegionIterations; ++iteration)
-          for (int v : region)
-            if (!on.neighbours(v).empty()) on.move(v, on.position(v), on.step_to_mean(v));
-        std::vector<int> after_defects(faces.size());
-        long after = 0;
-        for (std::size_t i = 0; i < faces.size(); ++i) after += after_defects[i] = on.shape_of({faces[i]}).defects;
-        if (after < before) {
-          for (std::size_t i = 0; i < faces.size(); ++i) face_defects[faces[i]] = after_defects[i];
-          result.moves += static_cast<long>(region.size());
+      for (int radius : kRegionRadii)
+        if (smooth_region(vertices_near(cluster, radius), [](long before, long after) { return after < before; })) {
           ++mended;
           break;
         }
-        for (std::size_t i = 0; i < region.size(); ++i) on.place(region[i], saved[i].first, saved[i].second);
-      }
     }
     return mended;
   };
 
+  // Spokes: at an irregular vertex (a node of the complex, the only ones
+  // the grid has) whose edges are over kLongSpokes times as long as the
+  // edges one ring out, the vertices within r edges of it, not itself, are
+  // smoothed together; kept when its edges shorten and no quad around them
+  // gains a defect, for the smallest r of kSpokeRadii that does it.
+  auto mean_length = [&](int v, int skip) {
+    double sum = 0;
+    int count = 0;
+    for (int w : on.neighbours(v))
+      if (w != skip) {
+        sum += (on.position(w) - on.position(v)).norm();
+        ++count;
+      }
+    return count ? sum / count : 0.0;
+  };
+  auto shorten_spokes = [&] {
+    for (int node = 0; node < nv; ++node) {
+      if (on.incident(node).size() == 4 || on.incident(node).empty()) continue;
+      const double spokes = mean_length(node, -1);
+      double outer = 0;
+      for (int w : on.neighbours(node)) outer += mean_length(w, node);
+      outer /= static_cast<double>(on.neighbours(node).size());
+      if (!(spokes > kLongSpokes * outer)) continue;
+      for (int radius : kSpokeRadii) {
+        std::vector<int> region = vertices_near(on.incident(node), radius);
+        region.erase(std::remove(region.begin(), region.end(), node), region.end());
+        if (smooth_region(region, [&](long before, long after) {
+              return after <= before && mean_length(node, -1) < spokes;
+            }))
+          break;
+      }
+    }
+  };
+
   result.defects_before = total_defects();
+  shorten_spokes();
   vertex_sweeps();
   for (int round = 0; round < kRegionRounds && total_defects() > 0 && region_moves() > 0; ++round) vertex_sweeps();
   result.defects_after = total_defects();

@@ -23,6 +23,12 @@
 // the vertices within 2, 4 or 8 edges of it step to their neighbours' mean,
 // kept for the smallest region that leaves fewer defects; then the sweeps
 // run again (up to 3 times).
+// Before all that, long spokes: at an extraordinary vertex (a node of the
+// complex) whose edges are over 1.5 times as long as the edges one ring out
+// (a harmonic chart squeezes the surface round a node of high valence into
+// its corner, and the grid's first ring lands far out), the vertices within
+// 2, 3 or 4 edges of it are smoothed together likewise, kept for the smallest
+// region that shortens its edges without adding a defect.
 // Degenerate quads (a side collapsed, quality::kDegenerateSideRatio) count
 // as defects too, and no move leaves a quad's shortest side below that
 // fraction of its longest (fitting: 0.02, fairing: 0.25) unless it already

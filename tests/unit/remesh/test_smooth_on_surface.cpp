@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -157,7 +158,82 @@ void lay_on(const mesh::TriMesh& surface, mesh::PolygonSoup& quads) {
     quads.V.row(v) = projector.closest_point(Eigen::Vector3d(quads.V.row(v).transpose())).point.transpose();
 }
 
+// The cube sphere with the edges at `centre` stretched: each neighbour of it
+// moved along the sphere to `factor` times its distance, as the harmonic
+// chart puts the first ring round a node of high valence.
+mesh::PolygonSoup with_long_spokes(const mesh::TriMesh& sphere, int n, int centre, double factor) {
+  mesh::PolygonSoup quads = test::quad_cube(n, 1.0);
+  lay_on(sphere, quads);
+  const quality::SurfaceProjector projector(sphere);
+  const Eigen::Vector3d c = quads.V.row(centre).transpose();
+  std::vector<int> ring;
+  for (const auto& f : quads.faces)
+    for (int k = 0; k < 4; ++k)
+      if (f[k] == centre) ring.insert(ring.end(), {f[(k + 1) % 4], f[(k + 3) % 4]});
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  for (int w : ring) {
+    const Eigen::Vector3d p = quads.V.row(w).transpose();
+    quads.V.row(w) = projector.closest_point(c + factor * (p - c)).point.transpose();
+  }
+  return quads;
+}
+
+double mean_spoke(const mesh::PolygonSoup& quads, int centre) {
+  double sum = 0;
+  int count = 0;
+  for (const auto& f : quads.faces)
+    for (int k = 0; k < 4; ++k)
+      if (f[k] == centre) {
+        sum += (quads.V.row(f[(k + 1) % 4]) - quads.V.row(centre)).norm();
+        ++count;
+      }
+  return sum / count;  // each spoke twice, once per quad on either side
+}
+
+// The vertices of quads at which `valence` quads meet.
+std::vector<int> with_valence(const mesh::PolygonSoup& quads, int valence) {
+  std::vector<int> count(quads.V.rows(), 0), found;
+  for (const auto& f : quads.faces)
+    for (int v : f) ++count[v];
+  for (int v = 0; v < quads.V.rows(); ++v)
+    if (count[v] == valence) found.push_back(v);
+  return found;
+}
+
 }  // namespace
+
+TEST_CASE("smoothing shortens the long edges at an irregular vertex, and only there", "[remesh]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(5);
+  // A cube corner (valence 3) with its edges 1.8 times as long: no corner is
+  // inverted, but they are over 1.5 times the edges one ring out.
+  const int corner = with_valence(test::quad_cube(8, 1.0), 3).front();
+  mesh::PolygonSoup quads = with_long_spokes(sphere, 8, corner, 1.8);
+  const double regular = mean_spoke(test::quad_cube(8, 1.0), corner), stretched = mean_spoke(quads, corner);
+  REQUIRE(stretched > 1.7 * regular);
+  REQUIRE(measure_valid(sphere, quads).extraordinary_vertices == 8);
+  const auto faces = quads.faces;
+  mesh::PolygonSoup in_parallel = quads;
+  const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
+  remesh::smooth_on_surface(sphere, in_parallel, 10, 3);
+  CHECK(in_parallel.V == quads.V);
+  CHECK(result.moves > 0);
+  CHECK(result.defects_after == 0);
+  CHECK(quads.faces == faces);
+  CHECK(mean_spoke(quads, corner) < 1.3 * regular);
+  const quality::QualityReport report = measure_valid(sphere, quads);
+  CHECK(report.inverted_corners == 0);
+  // The same at a regular vertex (the centre of a cube face, far from the
+  // corners) is not a node's first ring: left as it is.
+  int regular_vertex = 0;
+  quads.V.col(0).maxCoeff(&regular_vertex);
+  const std::vector<int> regular_vertices = with_valence(quads, 4);
+  REQUIRE(std::find(regular_vertices.begin(), regular_vertices.end(), regular_vertex) != regular_vertices.end());
+  mesh::PolygonSoup at_regular = with_long_spokes(sphere, 8, regular_vertex, 1.8);
+  const mesh::Vertices before = at_regular.V;
+  CHECK(remesh::smooth_on_surface(sphere, at_regular, 10).moves == 0);
+  CHECK(at_regular.V == before);
+}
 
 TEST_CASE("fairing brings corner angles nearer 90 degrees without moving the quads off the surface", "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(5);
