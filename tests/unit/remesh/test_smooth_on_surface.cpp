@@ -26,6 +26,15 @@ int inverted_on_sphere(const mesh::PolygonSoup& quads) {
   return count;
 }
 
+// smooth_on_surface on one thread, checked to move the vertices exactly as on 3.
+remesh::SmoothingResult smooth_as_on_3_threads(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps) {
+  mesh::PolygonSoup in_parallel = quads;
+  const remesh::SmoothingResult result = remesh::smooth_on_surface(surface, quads, sweeps);
+  remesh::smooth_on_surface(surface, in_parallel, sweeps, 3);
+  CHECK(in_parallel.V == quads.V);
+  return result;
+}
+
 }  // namespace
 
 TEST_CASE("smoothing on the surface repairs inverted corners and keeps vertices on it", "[remesh]") {
@@ -37,11 +46,7 @@ TEST_CASE("smoothing on the surface repairs inverted corners and keeps vertices 
   const Eigen::Vector3d folded = Eigen::Vector3d(quads.V.row(w)) * 1.6 - Eigen::Vector3d(quads.V.row(v)) * 0.6;
   quads.V.row(v) = folded.normalized().transpose();
   REQUIRE(inverted_on_sphere(quads) > 0);
-  mesh::PolygonSoup in_parallel = quads;
-
-  const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
-  remesh::smooth_on_surface(sphere, in_parallel, 10, 3);
-  CHECK(in_parallel.V == quads.V);
+  const remesh::SmoothingResult result = smooth_as_on_3_threads(sphere, quads, 10);
   CHECK(result.defects_before > 0);
   CHECK(result.defects_after == 0);
   CHECK(inverted_on_sphere(quads) == 0);
@@ -77,10 +82,7 @@ TEST_CASE("smoothing untangles a block of the grid turned half round, which sing
   const int inverted = inverted_on_sphere(quads);
   REQUIRE(inverted >= 20);
   const auto faces = quads.faces;
-  mesh::PolygonSoup in_parallel = quads;
-  const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 30);
-  remesh::smooth_on_surface(sphere, in_parallel, 30, 3);
-  CHECK(in_parallel.V == quads.V);
+  const remesh::SmoothingResult result = smooth_as_on_3_threads(sphere, quads, 30);
   CHECK(result.defects_before >= inverted);
   CHECK(result.defects_after == 0);
   CHECK(inverted_on_sphere(quads) == 0);
@@ -213,10 +215,7 @@ TEST_CASE("smoothing shortens the long edges at an irregular vertex, and only th
   REQUIRE(stretched > 1.7 * regular);
   REQUIRE(measure_valid(sphere, quads).extraordinary_vertices == 8);
   const auto faces = quads.faces;
-  mesh::PolygonSoup in_parallel = quads;
-  const remesh::SmoothingResult result = remesh::smooth_on_surface(sphere, quads, 10);
-  remesh::smooth_on_surface(sphere, in_parallel, 10, 3);
-  CHECK(in_parallel.V == quads.V);
+  const remesh::SmoothingResult result = smooth_as_on_3_threads(sphere, quads, 10);
   CHECK(result.moves > 0);
   CHECK(result.defects_after == 0);
   CHECK(quads.faces == faces);
