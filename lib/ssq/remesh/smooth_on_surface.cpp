@@ -28,8 +28,8 @@ constexpr int kRadius = 2;
 constexpr int kRegionRadii[] = {2, 4, 8};
 constexpr int kRegionIterations = 10;
 constexpr int kRegionRounds = 3;
-// A harmonic chart maps the 360°/k of surface around a node of valence k
-// onto 4 right-angled corners, like z ↦ z^(k/4) near it: at valence 8 the
+// A harmonic chart maps the 360°/k of surface that each of a valence-k
+// node's patches has there onto a right angle, like z ↦ z^(k/4): at valence 8 the
 // grid's first ring lands sqrt(1/N) of the way along the arcs instead of
 // 1/N, and its quads reach across the surface (3holes at eigenvector 32,
 // primal: the node's edges 7 times the median edge, its quads 4.5 % of the
