@@ -262,6 +262,7 @@ class QuadsOnSurface {
     const quality::TriangleBvh bvh(quads_.V, split.triangles);
     const int nv = surface.num_vertices();
     std::vector<Eigen::Vector3d> points(nv + surface.num_faces());
+    points.reserve(points.size() + surface.num_halfedges() / 2);  // and the edge midpoints below
     for (int i = 0; i < nv; ++i) points[i] = surface.position(i);
     for (int f = 0; f < surface.num_faces(); ++f)
       points[nv + f] = (surface.position(surface.F()(f, 0)) + surface.position(surface.F()(f, 1)) +
@@ -680,11 +681,11 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
   // edges one ring out, the vertices within r edges of it, not itself, are
   // smoothed together; kept when its edges shorten and no quad around them
   // gains a defect, for the smallest r of kSpokeRadii that does it.
-  auto mean_length = [&](int v, int skip) {
+  auto mean_edge_away_from = [&](int v, int node) {
     double sum = 0;
     int count = 0;
     for (int w : on.neighbours(v))
-      if (w != skip) {
+      if (w != node) {
         sum += (on.position(w) - on.position(v)).norm();
         ++count;
       }
@@ -693,16 +694,16 @@ SmoothingResult smooth_on_surface(const mesh::TriMesh& surface, mesh::PolygonSou
   auto shorten_spokes = [&] {
     for (int node = 0; node < nv; ++node) {
       if (on.incident(node).size() == 4 || on.incident(node).empty()) continue;
-      const double spokes = mean_length(node, -1);
+      const double spokes = on.mean_edge(node);
       double outer = 0;
-      for (int w : on.neighbours(node)) outer += mean_length(w, node);
+      for (int w : on.neighbours(node)) outer += mean_edge_away_from(w, node);
       outer /= static_cast<double>(on.neighbours(node).size());
       if (!(spokes > kLongSpokes * outer)) continue;
       for (int radius : kSpokeRadii) {
         std::vector<int> region = vertices_near(on.incident(node), radius);
         region.erase(std::remove(region.begin(), region.end(), node), region.end());
         if (smooth_region(region, [&](long before, long after) {
-              return after <= before && mean_length(node, -1) < spokes;
+              return after <= before && on.mean_edge(node) < spokes;
             }))
           break;
       }
