@@ -112,9 +112,17 @@ void AtomicOutput::commit() {
   }
   // The temporary file lives beside the target so that rename() is atomic.
   std::string tmp = path_ + ".tmp.XXXXXX";
-  int fd = mkstemp(&tmp[0]);
-  if (fd < 0) throw IoError(path_ + ": cannot create temporary file: " + errno_text());
-  int slot = register_pending(tmp);
+  int fd = -1, slot = -1, create_error = 0;
+  {
+    // A signal between creating the file and registering it would leave it
+    // behind (a driver killed in its coarse Laplacian stage once did): held
+    // off until the handler knows the file.
+    const SpawnWindow held;
+    fd = mkstemp(&tmp[0]);
+    create_error = errno;
+    if (fd >= 0) slot = register_pending(tmp);
+  }
+  if (fd < 0) throw IoError(path_ + ": cannot create temporary file: " + std::strerror(create_error));
   auto fail = [&](const std::string& what) {
     int saved = errno;
     close(fd);

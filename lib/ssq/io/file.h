@@ -55,7 +55,8 @@ void stop_forwarding_signals(int slot);
 // While one exists, SIGINT and SIGTERM are blocked in this thread and the
 // handler, on whichever thread it runs, waits for it to end before passing
 // signals on: a child started in its lifetime and given to
-// forward_signals_to() cannot be missed by a signal arriving in between.
+// forward_signals_to() cannot be missed by a signal arriving in between,
+// nor a temporary output file created in it before the handler knows it.
 // Start the child with previous_mask() as its signal mask.
 class SpawnWindow {
  public:
