@@ -131,6 +131,7 @@ class QuadsOnSurface {
       list.erase(std::unique(list.begin(), list.end()), list.end());
     }
     normal_.assign(nv, Eigen::Vector3d::Zero());
+    measured_.resize(quads.faces.size());
     util::parallel_for(
         nv, threads_,
         [&](long v) {
@@ -486,18 +487,31 @@ class QuadsOnSurface {
   double distance_to_surface(const Eigen::Vector3d& p) const { return (projector_.closest_point(p).point - p).norm(); }
   // The largest distance from the surface of quad f's edge midpoints and of
   // the midpoints and centroids of the triangles ssq-quality cuts it into.
+  // Points measured again at the same place (the sides and the piece of a
+  // quad away from the vertex a move tries) take their distance from
+  // f's entries in measured_ instead of a closest-point query; the entries
+  // are then those of this call. Only the quads around one vertex are asked
+  // for at a time by a visit, and no other visit's, so the cache is safe
+  // under visit_independently().
   double chord_of(int f) const {
     const auto& face = quads_.faces[f];
+    std::vector<std::pair<Eigen::Vector3d, double>>& known = measured_[f];
+    std::vector<std::pair<Eigen::Vector3d, double>> now;
     double chord = 0;
-    for (std::size_t k = 0; k < face.size(); ++k)
-      chord = std::max(chord, distance_to_surface(0.5 * (position(face[k]) + position(face[(k + 1) % face.size()]))));
+    auto measure = [&](const Eigen::Vector3d& p) {
+      const auto same = std::find_if(known.begin(), known.end(), [&](const auto& entry) { return entry.first == p; });
+      now.emplace_back(p, same != known.end() ? same->second : distance_to_surface(p));
+      chord = std::max(chord, now.back().second);
+    };
+    for (std::size_t k = 0; k < face.size(); ++k) measure(0.5 * (position(face[k]) + position(face[(k + 1) % face.size()])));
     const std::vector<quality::Triangle> pieces = quality::split_face(quads_.V, face);
     for (std::size_t i = 0; i < pieces.size(); ++i) {
       const auto& t = pieces[i];
-      chord = std::max(chord, distance_to_surface((position(t[0]) + position(t[1]) + position(t[2])) / 3.0));
+      measure((position(t[0]) + position(t[1]) + position(t[2])) / 3.0);
       // The split diagonals; the last piece's t0–t2 is a side of the face, measured above.
-      if (i + 1 < pieces.size()) chord = std::max(chord, distance_to_surface(0.5 * (position(t[0]) + position(t[2]))));
+      if (i + 1 < pieces.size()) measure(0.5 * (position(t[0]) + position(t[2])));
     }
+    known = std::move(now);
     return chord;
   }
   double distance_to_quad(const Eigen::Vector3d& q, int f) const {
@@ -518,6 +532,7 @@ class QuadsOnSurface {
   std::vector<Eigen::Vector3d> normal_;
   std::vector<std::vector<Eigen::Vector3d>> assigned_;  // per quad, see assign_surface_points()
   std::vector<double> chord_;                            // per quad, see assign_surface_points()
+  mutable std::vector<std::vector<std::pair<Eigen::Vector3d, double>>> measured_;  // per quad, see chord_of()
   std::vector<int> level_, block_;                       // per vertex, see visit_independently()
   std::vector<int> blocks_;                              // per level
 };
