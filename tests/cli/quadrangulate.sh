@@ -86,6 +86,15 @@ echo "spot: valid $valid, --require-valid exit $status"
 # search), no valid candidate tried that ranks as high otherwise has quads of
 # a smaller angle sigma than the choice (tests/cli/driver_choice.py).
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" spotwork >/dev/null || fail "the choice among spot's candidates"
+# A torus 20 times as wide as its tube has an axis-aligned grid of right
+# angles: the first candidates' quasi-dual diamonds wind the grid lines round
+# the tube (33° after fairing), so the search goes on to one running along it.
+ssq-generate -q torus --major 200 --minor 12 --minor-radius 0.05 -o tube.obj
+ssq-quadrangulate -q tube.obj -o tube.quads.obj --keep tubework 2>/dev/null || fail "ssq-quadrangulate on the thin torus failed"
+jq -e '.valid and .angles.sigma <= 10 and .valence.extraordinary == 0' tubework/quality.json >/dev/null ||
+  fail "thin torus: $(jq -c '[.valid, .angles.sigma, .valence.extraordinary]' tubework/quality.json)"
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" tubework >/dev/null || fail "the choice among the thin torus's candidates"
+echo "thin torus: angle sigma $(jq .angles.sigma tubework/quality.json)"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

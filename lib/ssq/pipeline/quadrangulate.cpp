@@ -37,6 +37,12 @@ constexpr double kFaithfulHausdorff = 0.01;
 // ... and so must a face count within this fraction of the target (with d × d
 // quads per patch, the face count moves in steps of (2d + 1) per patch).
 constexpr double kTargetTolerance = 0.15;
+// ... and so must an angle σ (unfaired, degrees) within this: grid lines
+// wound round a tube (the diamond patches of a quasi-dual on a thin torus,
+// 40° before fairing and 33° after) are as valid and close as any, but a
+// later candidate of the ranking may run along it (a primal one: 5.6°, then
+// 2.1°). Fairing about halves σ where the grid is not sheared throughout.
+constexpr double kSettledAngleSigma = 20;
 // Short of kFaithfulHausdorff, closeness counts in steps of this factor (Attempt::remoteness).
 constexpr double kRemotenessStep = 2;
 // Layouts of smaller patches are tried unless a valid result on target is
@@ -184,7 +190,7 @@ struct Attempt {
   // (the bunny at 3,000 quads: 3,024 quads 23 % away, or 2,538 quads within 0.7 %).
   bool near() const { return hausdorff <= kAcceptableHausdorff; }
   // Good enough to stop trying the others.
-  bool final() const { return failed_checks == 0 && faithful() && on_target; }
+  bool final() const { return failed_checks == 0 && faithful() && on_target && angle_sigma <= kSettledAngleSigma; }
   // Good enough not to try layouts of smaller patches.
   bool acceptable() const { return failed_checks == 0 && near() && on_target; }
   bool better_than(const Attempt& other) const {
@@ -402,8 +408,8 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh within 1 % Hausdorff distance of the input and
-  // ±15 % of the face target wins, else the one failing fewest checks, within
+  // the first valid quad mesh within 1 % Hausdorff distance of the input,
+  // ±15 % of the face target and 20° of angle σ wins, else the one failing fewest checks, within
   // 2 % if any, on target if any, closest by steps (Attempt::remoteness),
   // from a bijective parameterization if any, with the fewest flipped faces
   // and inverted corners, then the one of smallest angle σ (the earlier
