@@ -14,7 +14,7 @@ candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
    or else a step of remoteness closer to the input than the choice (steps
    of a factor 2 from 1 %);
  - unless the choice ended the search (valid, within 1 %, on target, angle
-   sigma at most 20 degrees before fairing: the rest of its batch ran but
+   sigma at most 25 degrees before fairing: the rest of its batch ran but
    was not considered), none of the choice's own
    layout that ranks the same so far, from a bijective parameterization if
    the choice's is, has quads of a smaller angle sigma than the choice had
@@ -67,7 +67,7 @@ def main(folder):
             continue
         if rank(c) < rank(choice):
             sys.exit(f"{c['file']} is valid and within 2 %, on target or a step closer to the input than the choice {choice['file']}")
-        final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"] and choice["angle_sigma"] <= 20
+        final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"] and choice["angle_sigma"] <= 25
         alike = (not final and c["layout"] == choice["layout"] and rank(c) == rank(choice) and
                  (c["bijective"] or not choice["bijective"]))
         if alike and c["angle_sigma"] < choice["angle_sigma"]:

@@ -40,9 +40,11 @@ constexpr double kTargetTolerance = 0.15;
 // ... and so must an angle σ (unfaired, degrees) within this: grid lines
 // wound round a tube (the diamond patches of a quasi-dual on a thin torus,
 // 40° before fairing and 33° after) are as valid and close as any, but a
-// later candidate of the ranking may run along it (a primal one: 5.6°, then
-// 2.1°). Fairing about halves σ where the grid is not sheared throughout.
-constexpr double kSettledAngleSigma = 20;
+// later candidate of the ranking may run along it (a primal one: 9.1°, then
+// 6.6°). Fairing about halves σ where the grid is not sheared throughout, so
+// below this the distance decides, as for every other candidate (at 20°, a
+// 4:1:1 ellipsoid went from 0.44 % at 9.8° to 0.95 % at 6.1°).
+constexpr double kSettledAngleSigma = 25;
 // Short of kFaithfulHausdorff, closeness counts in steps of this factor (Attempt::remoteness).
 constexpr double kRemotenessStep = 2;
 // Layouts of smaller patches are tried unless a valid result on target is
@@ -409,7 +411,7 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
   // the first valid quad mesh within 1 % Hausdorff distance of the input,
-  // ±15 % of the face target and 20° of angle σ wins, else the one failing fewest checks, within
+  // ±15 % of the face target and 25° of angle σ (before fairing) wins, else the one failing fewest checks, within
   // 2 % if any, on target if any, closest by steps (Attempt::remoteness),
   // from a bijective parameterization if any, with the fewest flipped faces
   // and inverted corners, then the one of smallest angle σ (the earlier
