@@ -4,7 +4,8 @@
 # the same bytes, pipeline.json records every stage and the verdict, and
 # --require-valid writes only valid results; a large target widens the band,
 # and past --max-band-pairs the band is extrapolated by Weyl's law;
-# among valid candidates the closest to the input is chosen.
+# among valid candidates the closest to the input is chosen, and a grid
+# wound round a thin torus's tube does not end the search.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
