@@ -411,11 +411,12 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
   // the first valid quad mesh within 1 % Hausdorff distance of the input,
-  // ±15 % of the face target and 25° of angle σ (before fairing) wins, else the one failing fewest checks, within
-  // 2 % if any, on target if any, closest by steps (Attempt::remoteness),
-  // from a bijective parameterization if any, with the fewest flipped faces
-  // and inverted corners, then the one of smallest angle σ (the earlier
-  // candidate on a tie): within a step of closeness, angles tell quads apart
+  // ±15 % of the face target and 25° of angle σ (before fairing) wins, else
+  // the one failing fewest checks, within 2 % if any, on target if any,
+  // closest by steps (Attempt::remoteness), from a bijective
+  // parameterization if any, with the fewest flipped faces and inverted
+  // corners, then the one of smallest angle σ (the earlier candidate on a
+  // tie): within a step of closeness, angles tell quads apart
   // more than the distance does (spot: 1.45 % at 21.9°, or 1.71 % at 15.2°).
   // Candidates run a batch of --threads at a time; the choice is made in
   // ranking order, so it does not depend on the batch size.
