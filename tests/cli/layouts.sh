@@ -26,6 +26,10 @@ density=$(jq .density all/pipeline.json)
 [ "$density" = 5 ] || fail "pipeline.json records density $density"
 faces=$(grep -c '^f ' all.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 700) <= 105 else 1)" || fail "$faces faces for a target of 700"
+# grid_density is the output's N x N per patch of the relaxed complex, whatever the layout asked for.
+grid=$(jq .grid_density all/pipeline.json)
+patches=$(jq '.complex.patches | length' all/param.json)
+[ $((grid * grid * patches)) = "$faces" ] || fail "grid_density $grid x $grid x $patches patches is not $faces quads"
 
 # The choice is never a step farther from the input than any valid candidate of any layout.
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" all >/dev/null || fail "the choice among the layouts' candidates"

@@ -20,6 +20,7 @@
 #include "ssq/mesh/components.h"
 #include "ssq/mesh/split_long_edges.h"
 #include "ssq/pipeline/process.h"
+#include "ssq/remesh/remesh.h"
 #include "ssq/util/log.h"
 #include "ssq/util/parallel.h"
 
@@ -177,6 +178,7 @@ struct Attempt {
   double hausdorff = 0;            // relative to the bounding-box diagonal
   double angle_sigma = 0;          // of the quads' corner angles, degrees (unfaired)
   bool on_target = false;          // quads within ±15 % of the target
+  int grid_density = 0;            // N × N quads per patch ssq-remesh sampled
   // Closeness to the input in steps of a factor kRemotenessStep: 0 within
   // kFaithfulHausdorff, 1 within twice that, 2 within 4 times, ... Candidates
   // a step or more closer win; those alike in closeness are told apart by the
@@ -256,6 +258,8 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     if (relax.status == 1) return out;  // numerical trouble with this complex: try the others
     run.require_success(relax);
     const io::Json relaxed = io::read_document(attempt.param, "param");
+    attempt.grid_density =
+        remesh::density_for_faces(context.target_faces, static_cast<int>(relaxed["complex"]["patches"].size()));
     attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
                         relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
     // Fitted (it changes the distance to the input the choice looks at) but
@@ -575,6 +579,7 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
                           std::to_string(kExitDataError) + ", on each of " + std::to_string(tried) + ")" + run.where(),
                       1);
   report.choice = best->candidate;
+  report.grid_density = best->grid_density;
   const std::string quads = run.file("quads" + fs::path(options.output).extension().string());
   // The candidate's quads are already repaired and fitted: only fairing is left.
   run.stage("fair the choice", "ssq-fair",
@@ -713,6 +718,7 @@ io::Json to_json(const QuadrangulateReport& report) {
   document["target_faces"] = report.target_faces;
   document["target_patches"] = report.target_patches;
   if (report.density) document["density"] = report.density;
+  if (report.grid_density) document["grid_density"] = report.grid_density;
   document["winner"] = report.choice;
   if (report.components.is_null()) document["stretched"] = report.stretched;
   document["stages"] = stages;

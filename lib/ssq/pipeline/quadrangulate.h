@@ -57,6 +57,10 @@ struct QuadrangulateReport {
   int target_faces = 0;
   int target_patches = 0;
   int density = 0;  // the d × d of the chosen layout (0: none chosen, or an assembly)
+  // The N × N quads per patch of the output grid, from the face target and the
+  // relaxed complex's patch count: a layout's complex can have fewer patches
+  // than it asked for, and then a denser grid meets the target (0: an assembly).
+  int grid_density = 0;
   io::Json choice;  // the winning candidate of ssq-select (of the largest component's, for an assembly)
   io::Json components;  // for an assembly: per connected component, its target, work folder, winner and verdict
   std::string work_folder;
