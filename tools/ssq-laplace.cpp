@@ -27,8 +27,10 @@ int main(int argc, char** argv) {
   app->add_option("-o,--output", output, "Stiffness matrix, Matrix Market; - for stdout")->capture_default_str();
   app->add_option("--mass", mass_output, "Also write the lumped mass matrix to this file");
   app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
-  app->add_option("--weights", weights, "Edge weights: cotan (Eq. 2) or graph (combinatorial, pairs with degree mass)")
-      ->check(CLI::IsMember({"cotan", "graph"}))
+  app->add_option("--weights", weights,
+                  "Edge weights: cotan (Eq. 2), intrinsic (Eq. 2 on the intrinsic Delaunay triangulation: never "
+                  "negative) or graph (combinatorial, pairs with degree mass)")
+      ->check(CLI::IsMember({"cotan", "intrinsic", "graph"}))
       ->capture_default_str();
   app->add_option("--mass-type", mass_kind, "Lumped mass: voronoi (mixed Voronoi), barycentric or degree "
                                             "[default: voronoi for cotan, degree for graph]")
@@ -52,8 +54,10 @@ int main(int argc, char** argv) {
     const bool graph = weights == "graph";
     if (mass_kind.empty()) mass_kind = graph ? "degree" : "voronoi";
 
-    laplacian::SparseMatrix L =
-        laplacian::stiffness_matrix(mesh, graph ? laplacian::Weights::Graph : laplacian::Weights::Cotan);
+    const auto weight_kind = graph                    ? laplacian::Weights::Graph
+                             : weights == "intrinsic" ? laplacian::Weights::IntrinsicDelaunay
+                                                      : laplacian::Weights::Cotan;
+    laplacian::SparseMatrix L = laplacian::stiffness_matrix(mesh, weight_kind);
     std::vector<int> features;
     if (!feature_file.empty()) features = io::read_index_file(feature_file, mesh.num_vertices());
     if (feature_angle >= 0) {

@@ -35,6 +35,17 @@ ssq-laplace torus.obj --weights graph --mass D.mtx -o G.mtx
 grep -q '^%ssq mass_type=degree$' D.mtx || fail "graph weights did not default to the degree mass"
 awk '!/^%/ && NF==3 && !size {size=1; next} !/^%/ && $1==$2 && $3 != 6 {exit 1}' G.mtx || fail "graph diagonal is not the valence"
 
+# Intrinsic Delaunay weights: recorded, and none negative (no positive off-diagonal entry)
+# where the mesh's own cotangent weights are: a fan whose edge to (2, 0) faces two angles of 169°.
+printf 'v 0 0 0\nv 2 0 0\nv 1 0.1 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nv 1 -0.1 0\n' >fan.obj
+printf 'f 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 6\nf 1 6 7\nf 1 7 2\n' >>fan.obj
+positive_off_diagonals() { awk '!/^%/ && NF==3 && !size {size=1; next} !/^%/ && $1!=$2 && $3 > 1e-12 {n++} END {print n+0}' "$1"; }
+ssq-laplace fan.obj --allow-boundary -o C.mtx
+ssq-laplace fan.obj --allow-boundary --weights intrinsic -o I.mtx
+grep -q '^%ssq weights=intrinsic$' I.mtx || fail "intrinsic weights not recorded"
+[ "$(positive_off_diagonals C.mtx)" -gt 0 ] || fail "the fan has no negative cotangent weight to remove"
+[ "$(positive_off_diagonals I.mtx)" = 0 ] || fail "intrinsic Delaunay weights are negative: $(positive_off_diagonals I.mtx)"
+
 # Feature shift: detected vertices get σ on the diagonal.
 ssq-generate genus --genus 0 --resolution 3 -o box.obj
 ssq-laplace box.obj --feature-angle 30 --feature-shift 2.5 -o F.mtx

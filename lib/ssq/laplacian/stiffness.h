@@ -11,9 +11,11 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 enum class Weights {
   Cotan,  // w_ij = ½(cot α_ij + cot β_ij), Eq. 2 (Pinkall & Polthier)
   Graph,  // w_ij = 1: L = D − A; with the degree mass D this is the 1/deg(i) operator of §3.1
+  IntrinsicDelaunay,  // Eq. 2 on the intrinsic Delaunay triangulation (intrinsic_delaunay.h):
+                      // w_ij ≥ 0, and i, j may be joined by a geodesic that is no mesh edge
 };
 
-// Symmetric, positive semi-definite for Graph and for Cotan on Delaunay meshes,
+// Symmetric, positive semi-definite for Graph, IntrinsicDelaunay and for Cotan on Delaunay meshes,
 // L·1 = 0. Cotangents of angles in obtuse triangles are negative and kept
 // (the operator stays symmetric); in near-degenerate triangles each cotangent
 // is computed as cos/sin with sin clamped below at 1e-8 so that no weight is
