@@ -22,6 +22,15 @@ for target in 600 3000; do
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
+# The same ellipsoid a thousandth the size, 10^7 times its size from the origin (a
+# georeferenced part in metres): still valid and on target. Orientation used to be
+# judged by a Newell normal of the positions themselves, which cancelled there.
+awk '/^v / {printf "v %.17g %.17g %.17g\n", 1e-3 * $2 + 1e4, 1e-3 * $3 - 2e4, 1e-3 * $4 + 3e4; next} {print}' \
+  ellipsoid.obj >far.obj
+ssq-quadrangulate -q far.obj -o far.quads.obj --target-faces 600 --keep farwork 2>/dev/null || fail "ssq-quadrangulate far away failed"
+jq -e '.valid' farwork/quality.json >/dev/null || fail "far away: $(jq -c .failures farwork/quality.json)"
+faces=$(grep -c '^f ' far.quads.obj)
+python3 -c "import sys; sys.exit(0 if abs($faces - 600) <= 0.15 * 600 else 1)" || fail "far away: $faces faces"
 # The ellipsoid is tessellated finer than its quads: nothing is bisected.
 ! grep -q ssq-bisect work600/commands.sh || fail "the ellipsoid was bisected"
 # A torus of slivers (6 segments round the ring, edges 1.0 long where target

@@ -50,13 +50,15 @@ Eigen::Vector3d SurfaceProjector::normal_at(const ClosestPoint& c) const {
 }
 
 bool SurfaceProjector::opposes(const mesh::Vertices& V, const std::vector<int>& face) const {
-  Eigen::Vector3d newell = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < face.size(); ++k) {
-    const Eigen::Vector3d p = V.row(face[k]).transpose();
-    newell += p.cross(Eigen::Vector3d(V.row(face[(k + 1) % face.size()]).transpose()));
-    centroid += p;
-  }
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int v : face) centroid += V.row(v).transpose();
   centroid /= static_cast<double>(face.size());
+  // Newell's normal about the centroid: Σ p_k × p_k+1 of the positions themselves
+  // cancels catastrophically far from the origin (spot moved 10⁴ times its size
+  // away had 42 of its quads judged flipped).
+  Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < face.size(); ++k)
+    newell += (V.row(face[k]).transpose() - centroid).cross(V.row(face[(k + 1) % face.size()]).transpose() - centroid);
   return newell.dot(normal_at(closest_point(centroid))) < 0;
 }
 
