@@ -4,7 +4,7 @@
 #   make -f scripts/remesh.mk MESHES=meshes OUT=remeshed -j2
 #   make -f scripts/remesh.mk MESHES=meshes OUT=remeshed TARGET_FACES=5000 -j2   # reruns from the band choice on
 #
-# Needs jq. Installed as PREFIX/share/ssq/remesh.mk. For each MESHES/NAME.obj (or .off, .ply)
+# Needs jq. Installed as PREFIX/share/ssq/remesh.mk. For each MESHES/NAME.obj (or .off, .ply, .stl)
 # it makes OUT/NAME.quads.obj and OUT/NAME/quality.json, with every intermediate in OUT/NAME/.
 # As ssq-quadrangulate does, every stage works on OUT/NAME/surface.obj: the input, bisected
 # first when it is tessellated coarser than its quads (ssq-bisect --if-coarse); the quality is
@@ -25,9 +25,9 @@ DENSITY ?= 8
 TARGET_FACES ?=
 
 ssq = $(if $(SSQ_BIN),$(SSQ_BIN)/,)ssq-$(1)
-inputs := $(wildcard $(MESHES)/*.obj $(MESHES)/*.off $(MESHES)/*.ply)
+inputs := $(wildcard $(MESHES)/*.obj $(MESHES)/*.off $(MESHES)/*.ply $(MESHES)/*.stl)
 names := $(basename $(notdir $(inputs)))
-input_of = $(firstword $(wildcard $(MESHES)/$(1).obj $(MESHES)/$(1).off $(MESHES)/$(1).ply))
+input_of = $(firstword $(wildcard $(MESHES)/$(1).obj $(MESHES)/$(1).off $(MESHES)/$(1).ply $(MESHES)/$(1).stl))
 
 .PHONY: all clean FORCE
 .DELETE_ON_ERROR:

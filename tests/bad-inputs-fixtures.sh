@@ -17,6 +17,8 @@ make_bad_input_fixtures() {
   head -c 300 sphere.L.mtx > truncated.mtx
   printf '%%%%MatrixMarket matrix coordinate real general\n99999999 99999999 999999999999\n1 1 1\n' > huge.mtx
   printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 4\n' > repeated.quad.obj
+  printf 'solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n' > quadfacet.stl
+  { printf 'binary STL header'; head -c 63 /dev/zero; printf '\020\000\000\000'; head -c 100 /dev/zero; } > truncated.stl
 }
 
 # Fixtures of ssq-relax and ssq-remesh: a quasi-dual complex of the 40×40 torus and its parameterization.

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
                 "Only when triangles longer than the length cover a quarter of the surface or more (as "
                 "ssq-quadrangulate decides); otherwise write the mesh as it is");
   app->add_flag("--allow-boundary", allow_boundary, "Accept meshes with boundary (boundary edges are split too)");
-  app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
+  app->add_option("--format", format, "Input format: auto, obj, off, ply, stl")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
     mesh::PreparePolicy policy;

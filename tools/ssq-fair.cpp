@@ -16,8 +16,8 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-fair",
                            "Moves the vertices of a quad mesh on the triangle surface it was made from: inverted "
                            "corners repaired, features fitted, angles faired; connectivity unchanged");
-  app->add_option("mesh", mesh_path, "The triangle surface the quads lie on (OBJ, OFF, PLY)")->required();
-  app->add_option("quads", quads_path, "Quad mesh (OBJ, OFF, PLY), e.g. from ssq-remesh; - for stdin")
+  app->add_option("mesh", mesh_path, "The triangle surface the quads lie on (OBJ, OFF, PLY, STL)")->required();
+  app->add_option("quads", quads_path, "Quad mesh (OBJ, OFF, PLY, STL), e.g. from ssq-remesh; - for stdin")
       ->capture_default_str();
   app->add_option("-o,--output", output, "Quad mesh (OBJ, or PLY by extension or --format); - for stdout")
       ->capture_default_str();

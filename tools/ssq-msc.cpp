@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   int split_valence = morse::MorseSmaleOptions{}.split_valence;
 
   auto app = cli::make_app("ssq-msc", "Morse-Smale complex of an eigenvector or scalar field (primal base complex, §4)");
-  app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY); - for stdin")->required();
+  app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY, STL); - for stdin")->required();
   app->add_option("eigs", eigs_path, "Eigen file from ssq-eigs (with --vector); - for stdin");
   app->add_option("--vector", vector, "Column of the eigen file to use, counted from 0");
   app->add_option("--scalar", scalar_path, "Use this per-vertex scalar file instead (one value per line)");

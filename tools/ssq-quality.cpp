@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
 
   auto app = cli::make_app("ssq-quality", "Quality of a quad remesh against its input: Table 2 of the paper, "
                                           "topology checks, Hausdorff and RMS distance");
-  app->add_option("input", input_path, "Original triangle mesh (OBJ, OFF, PLY); - for stdin")->required();
+  app->add_option("input", input_path, "Original triangle mesh (OBJ, OFF, PLY, STL); - for stdin")->required();
   app->add_option("quad", quad_path, "Remeshed quad (or mixed polygon) mesh; - for stdin")->required();
   app->add_option("-o,--output", output, "Report; - for stdout")->capture_default_str();
   app->add_flag("--json", json, "Write the ssq-quality JSON document instead of the text report");

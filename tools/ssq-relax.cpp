@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   bool best_effort = false, no_relocation = false;
 
   auto app = cli::make_app("ssq-relax", "Relaxed complex and globally smooth parameterization (§5.1-5.2)");
-  app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY); - for stdin")->required();
+  app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY, STL); - for stdin")->required();
   app->add_option("complex", complex_path, "Complex from ssq-msc or ssq-dual (ssq-complex JSON)")->required();
   app->add_option("-o,--output", output, "Parameterization (ssq-param JSON); - for stdout")->capture_default_str();
   app->add_option("--max-iterations", options.max_iterations, "Relaxation iterations at most")

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
 
   auto app = cli::make_app("ssq-render", "Pictures of a mesh with its eigenfunction, complex, parameterization "
                                          "or wireframe (PNG), and spectrum plots (SVG or PNG)");
-  app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY; triangles or polygons); - for stdin");
+  app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY, STL; triangles or polygons); - for stdin");
   app->add_option("-o,--output", output, "Picture: .png, or .svg for --spectrum; - for stdout")->capture_default_str();
   app->add_option("--scalar", scalar_path, "Per-vertex field: an ssq-eigs file (with --vector) or one value per line");
   app->add_option("--vector", vector, "Eigenvector index in the --scalar eigen file (0-based)");
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   app->add_flag("--mass-adjusted", mass_adjusted, "With --spectrum: plot the band table's mass-adjusted eigenvalues");
   app->add_option("--format", format, "Output format png or svg [default: from the extension of -o, else png]")
       ->check(CLI::IsMember({"png", "svg"}));
-  app->add_option("--mesh-format", mesh_format, "Input mesh format: auto, obj, off, ply")->capture_default_str();
+  app->add_option("--mesh-format", mesh_format, "Input mesh format: auto, obj, off, ply, stl")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
     auto [w, h] = parse_pair(size, 'x', "--size");

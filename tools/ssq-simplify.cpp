@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   app->add_option("--max-normal-change", options.max_normal_change_degrees,
                   "Refuse collapses that turn a face normal by more than this (degrees)")
       ->capture_default_str();
-  app->add_option("--format", format, "Input format: auto, obj, off, ply")->capture_default_str();
+  app->add_option("--format", format, "Input format: auto, obj, off, ply, stl")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
     const mesh::TriMesh fine = io::load_mesh(mesh_path, {}, io::parse_mesh_format(format));

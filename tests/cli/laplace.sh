@@ -11,6 +11,15 @@ ssq-laplace --format ply - < torus.ply > L.ply.mtx
 ssq-laplace torus.ply -q > L.q.mtx 2> quiet.err
 [ ! -s quiet.err ] || fail "--quiet still printed: $(cat quiet.err)"
 
+# The torus as ASCII STL (every triangle's corners written apart, welded on
+# reading): the same operator, its vertices numbered in order of appearance.
+awk '/^v / {v[++n] = $2 " " $3 " " $4} /^f / {print "facet normal 0 0 0\nouter loop"; for (k = 2; k <= 4; ++k) print "vertex " v[$k]; print "endloop\nendfacet"}
+     BEGIN {print "solid torus"} END {print "endsolid torus"}' torus.obj >torus.stl
+ssq-laplace torus.stl -o L.stl.mtx
+grep -q '^%ssq vertices=160$' L.stl.mtx || fail "the STL torus was not welded to 160 vertices"
+entries() { grep -v '^%' "$1" | tail -n +2 | awk '{print $3}' | sort; }
+diff <(entries L.mtx) <(entries L.stl.mtx) >/dev/null || fail "the STL torus has another operator"
+
 # Same matrix whichever way the mesh arrives (only the %ssq source line differs).
 strip() { grep -v '^%ssq source=' "$1"; }
 diff <(strip L.mtx) <(strip L.stdin.mtx) >/dev/null || fail "stdin and file give different matrices"

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 #include "ssq/io/file.h"
@@ -28,21 +29,33 @@ bool ends_with(const std::string& s, const std::string& suffix) {
                     [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
 }
 
+// A binary STL is an 80-byte header, a triangle count and 50 bytes per triangle.
+bool is_binary_stl(const std::string& bytes) {
+  if (bytes.size() < 84) return false;
+  std::uint32_t count;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(count);
+}
+
 MeshFormat sniff(const std::string& bytes, const std::string& path) {
   if (ends_with(path, ".obj")) return MeshFormat::Obj;
   if (ends_with(path, ".off")) return MeshFormat::Off;
   if (ends_with(path, ".ply")) return MeshFormat::Ply;
+  if (ends_with(path, ".stl")) return MeshFormat::Stl;
+  // Before "solid": many binary STL headers begin with that word too.
+  if (is_binary_stl(bytes)) return MeshFormat::Stl;
   std::size_t i = 0;
   while (i < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[i]))) ++i;
   if (bytes.compare(i, 4, "ply\n") == 0 || bytes.compare(i, 5, "ply\r\n") == 0) return MeshFormat::Ply;
   if (bytes.compare(i, 3, "OFF") == 0 || bytes.compare(i, 4, "COFF") == 0 || bytes.compare(i, 4, "NOFF") == 0)
     return MeshFormat::Off;
+  if (bytes.compare(i, 5, "solid") == 0) return MeshFormat::Stl;
   // OBJ has no magic; accept it when the first statement looks like one.
   std::size_t end = bytes.find('\n', i);
   std::string first = bytes.substr(i, end == std::string::npos ? std::string::npos : end - i);
   for (const char* key : {"v ", "vt ", "vn ", "f ", "o ", "g ", "#", "mtllib", "s ", "usemtl"})
     if (first.compare(0, std::strlen(key), key) == 0) return MeshFormat::Obj;
-  malformed(path, "cannot tell the mesh format (expected OBJ, OFF or PLY; use --format)");
+  malformed(path, "cannot tell the mesh format (expected OBJ, OFF, PLY or STL; use --format)");
 }
 
 // ---- OBJ ------------------------------------------------------------------
@@ -144,6 +157,105 @@ PolygonSoup parse_off(const std::string& bytes, const std::string& source) {
     soup.faces.push_back(std::move(face));
   }
   return soup;
+}
+
+// ---- STL ------------------------------------------------------------------
+// STL stores every triangle's corners apart: corners at exactly the same
+// position are one vertex (an exporter writes a shared vertex's floats the same
+// way each time), numbered in order of first appearance.
+class CornerWelder {
+ public:
+  explicit CornerWelder(const std::string& source) : source_(source) {}
+  // \throw InputError for a non-finite position (which no order could weld).
+  int vertex(const Eigen::Vector3d& p, std::size_t facet) {
+    if (!p.allFinite()) malformed(source_, "facet " + std::to_string(facet) + " has a non-finite coordinate");
+    const auto [it, added] = index_.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(positions_.size()));
+    if (added) positions_.push_back(p);
+    return it->second;
+  }
+  mesh::Vertices positions() const {
+    mesh::Vertices V(static_cast<long>(positions_.size()), 3);
+    for (std::size_t v = 0; v < positions_.size(); ++v) V.row(static_cast<long>(v)) = positions_[v].transpose();
+    return V;
+  }
+
+ private:
+  const std::string& source_;
+  std::map<std::array<double, 3>, int> index_;
+  std::vector<Eigen::Vector3d> positions_;
+};
+
+PolygonSoup parse_binary_stl(const std::string& bytes, const std::string& source) {
+  std::uint32_t count;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  CornerWelder welder(source);
+  PolygonSoup soup;
+  soup.faces.reserve(count);
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const char* record = bytes.data() + 84 + 50 * static_cast<std::size_t>(t);
+    std::vector<int> face(3);
+    for (int k = 0; k < 3; ++k) {
+      float xyz[3];
+      std::memcpy(xyz, record + 12 * (k + 1), 12);  // after the facet normal, which we recompute
+      face[k] = welder.vertex(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), t);
+    }
+    soup.faces.push_back(std::move(face));
+  }
+  soup.V = welder.positions();
+  return soup;
+}
+
+PolygonSoup parse_ascii_stl(const std::string& bytes, const std::string& source) {
+  TextScanner in(bytes, source, 0);
+  if (in.word() != "solid") in.fail("not an STL file (no 'solid' at the start, and not the size of a binary one)");
+  in.skip_line();  // the solid's name
+  CornerWelder welder(source);
+  PolygonSoup soup;
+  std::vector<int> face;
+  bool in_facet = false, ended = false;
+  for (std::string key = in.word(); !key.empty(); key = in.word()) {
+    if (key == "facet") {
+      if (in_facet) in.fail("'facet' inside a facet");
+      in_facet = true;
+      face.clear();
+      in.skip_line();  // its normal, which we recompute
+    } else if (key == "vertex") {
+      if (!in_facet) in.fail("'vertex' outside a facet");
+      Eigen::Vector3d p;
+      for (int c = 0; c < 3; ++c) p[c] = in.real("vertex coordinate");
+      face.push_back(welder.vertex(p, soup.faces.size()));
+    } else if (key == "endfacet") {
+      if (!in_facet) in.fail("'endfacet' outside a facet");
+      if (face.size() != 3) in.fail("facet " + std::to_string(soup.faces.size()) + " has " + std::to_string(face.size()) + " vertices, not 3");
+      soup.faces.push_back(face);
+      in_facet = false;
+    } else if (key == "endsolid") {
+      if (in_facet) in.fail("'endsolid' inside a facet");
+      ended = true;
+      in.skip_line();
+    } else if (key == "solid") {
+      in.skip_line();  // another solid of the same file
+    } else if (key != "outer" && key != "loop" && key != "endloop") {
+      in.fail("unexpected '" + key.substr(0, 20) + "' in an ASCII STL file");
+    }
+  }
+  if (in_facet || !ended) in.fail("ASCII STL file ends inside its solid (truncated?)");
+  soup.V = welder.positions();
+  return soup;
+}
+
+PolygonSoup parse_stl(const std::string& bytes, const std::string& source) {
+  if (is_binary_stl(bytes)) return parse_binary_stl(bytes, source);
+  if (bytes.compare(0, 5, "solid") == 0 && bytes.find("facet") != std::string::npos)
+    return parse_ascii_stl(bytes, source);
+  if (bytes.size() >= 84) {
+    std::uint32_t count;
+    std::memcpy(&count, bytes.data() + 80, 4);
+    malformed(source, "binary STL of " + std::to_string(count) + " triangles needs " +
+                          std::to_string(84 + 50 * static_cast<std::uint64_t>(count)) + " bytes, the file has " +
+                          std::to_string(bytes.size()) + " (truncated?)");
+  }
+  return parse_ascii_stl(bytes, source);
 }
 
 // ---- PLY ------------------------------------------------------------------
@@ -353,7 +465,8 @@ MeshFormat parse_mesh_format(const std::string& name) {
   if (name == "obj") return MeshFormat::Obj;
   if (name == "off") return MeshFormat::Off;
   if (name == "ply") return MeshFormat::Ply;
-  throw UsageError("unknown mesh format '" + name + "' (expected obj, off, ply or auto)");
+  if (name == "stl") return MeshFormat::Stl;
+  throw UsageError("unknown mesh format '" + name + "' (expected obj, off, ply, stl or auto)");
 }
 
 PolygonSoup parse_polygon_soup(const std::string& bytes, const std::string& source, MeshFormat format) {
@@ -363,6 +476,7 @@ PolygonSoup parse_polygon_soup(const std::string& bytes, const std::string& sour
     case MeshFormat::Obj: return parse_obj(bytes, source);
     case MeshFormat::Off: return parse_off(bytes, source);
     case MeshFormat::Ply: return parse_ply(bytes, source);
+    case MeshFormat::Stl: return parse_stl(bytes, source);
     case MeshFormat::Auto: break;
   }
   malformed(source, "unknown format");
@@ -471,7 +585,7 @@ std::string format_ply(const PolygonSoup& soup, const MeshAttributes& attributes
 void write_mesh(const std::string& path, const PolygonSoup& soup, const MeshAttributes& attributes, MeshFormat format,
                 bool ascii_ply) {
   if (format == MeshFormat::Auto) format = ends_with(path, ".ply") ? MeshFormat::Ply : MeshFormat::Obj;
-  if (format == MeshFormat::Off) throw UsageError("writing OFF is not supported; use .obj or .ply");
+  if (format == MeshFormat::Off || format == MeshFormat::Stl) throw UsageError("writing OFF or STL is not supported; use .obj or .ply");
   write_file_atomically(path, format == MeshFormat::Ply ? format_ply(soup, attributes, ascii_ply)
                                                         : format_obj(soup, attributes));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Mesh files: OBJ (tinyobjloader), OFF, PLY (ASCII and binary little-endian)
-// in; OBJ and PLY out. The format is taken from the extension, or sniffed from
+// and STL (ASCII and binary; corners at exactly the same position welded) in;
+// OBJ and PLY out. The format is taken from the extension, or sniffed from
 // the first bytes for "-" and unknown extensions, or forced by `format`.
 #include <array>
 #include <optional>
@@ -13,9 +14,9 @@
 
 namespace ssq::io {
 
-enum class MeshFormat { Auto, Obj, Off, Ply };
+enum class MeshFormat { Auto, Obj, Off, Ply, Stl };
 
-// Parses "obj", "off", "ply" or "auto". \throw UsageError otherwise.
+// Parses "obj", "off", "ply", "stl" or "auto". \throw UsageError otherwise.
 MeshFormat parse_mesh_format(const std::string& name);
 
 // Reads polygons as stored. \throw InputError naming the file and the problem

@@ -76,3 +76,84 @@ TEST_CASE("malformed mesh files are refused with the file and the problem", "[io
 TEST_CASE("an unreadable path is an I/O error", "[io]") {
   CHECK_THROWS_AS(io::read_polygon_soup("/nonexistent/dir/mesh.obj"), IoError);
 }
+
+namespace {
+
+// Every triangle with its own three corners, as STL stores them (positions in float).
+std::string binary_stl(const mesh::PolygonSoup& soup, const std::string& header) {
+  std::string out = header;
+  out.resize(80, ' ');
+  const auto count = static_cast<std::uint32_t>(soup.faces.size());
+  out.append(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& face : soup.faces) {
+    float record[12] = {0, 0, 1};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) record[3 + 3 * k + c] = static_cast<float>(soup.V(face[k], c));
+    out.append(reinterpret_cast<const char*>(record), sizeof record);
+    out.append(2, '\0');
+  }
+  return out;
+}
+
+std::string ascii_stl(const mesh::PolygonSoup& soup) {
+  std::string out = "solid part\n";
+  char line[128];
+  for (const auto& face : soup.faces) {
+    out += " facet normal 0 0 1\n  outer loop\n";
+    for (int v : face) {
+      std::snprintf(line, sizeof line, "   vertex %.17g %.17g %.17g\n", soup.V(v, 0), soup.V(v, 1), soup.V(v, 2));
+      out += line;
+    }
+    out += "  endloop\n endfacet\n";
+  }
+  return out + "endsolid part\n";
+}
+
+// The same surface: as many vertices, and each face's corners at the same
+// positions (rounded to float in a binary file; ASCII keeps what is written).
+void require_same_surface(const mesh::PolygonSoup& stored, const mesh::PolygonSoup& read, bool in_float) {
+  REQUIRE(read.V.rows() == stored.V.rows());
+  REQUIRE(read.faces.size() == stored.faces.size());
+  for (std::size_t f = 0; f < stored.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) {
+        const double x = stored.V(stored.faces[f][k], c);
+        REQUIRE(read.V(read.faces[f][k], c) == (in_float ? static_cast<double>(static_cast<float>(x)) : x));
+      }
+}
+
+}  // namespace
+
+TEST_CASE("STL, binary and ASCII, is read with coincident corners welded", "[io]") {
+  const auto soup = io::to_soup(mesh::make_torus(9, 7, 1.0 / 3.0, 0.1));
+  // A binary header may begin with "solid" too: the size tells them apart.
+  for (const std::string& header : {std::string("made by a CAD exporter"), std::string("solid part, binary")}) {
+    const std::string bytes = binary_stl(soup, header);
+    require_same_surface(soup, io::parse_polygon_soup(bytes, "part.stl"), true);
+    require_same_surface(soup, io::parse_polygon_soup(bytes, "-"), true);
+  }
+  require_same_surface(soup, io::parse_polygon_soup(ascii_stl(soup), "part.stl"), false);
+  require_same_surface(soup, io::parse_polygon_soup(ascii_stl(soup), "-"), false);
+  require_same_surface(soup, io::parse_polygon_soup(ascii_stl(soup), "part.txt", io::MeshFormat::Stl), false);
+  // Welded, it is the closed torus again.
+  const auto torus = mesh::prepare_mesh(io::parse_polygon_soup(binary_stl(soup, "x"), "part.stl"), "part.stl");
+  CHECK(torus.genus() == 1);
+  CHECK(torus.is_closed());
+}
+
+TEST_CASE("malformed STL files are refused with the problem", "[io]") {
+  const auto soup = test::tetrahedron_soup();
+  const std::string binary = binary_stl(soup, "binary");
+  CHECK(refusal(binary.substr(0, binary.size() - 7), io::MeshFormat::Stl).find("truncated") != std::string::npos);
+  const std::string ascii = ascii_stl(soup);
+  CHECK(refusal(ascii.substr(0, ascii.rfind('\n', ascii.size() / 2) + 1), io::MeshFormat::Stl).find("truncated") !=
+        std::string::npos);
+  std::string four_corners = ascii;
+  four_corners.insert(four_corners.find("  endloop"), "   vertex 0 0 0\n");
+  CHECK(refusal(four_corners).find("has 4 vertices, not 3") != std::string::npos);
+  CHECK(refusal("solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 zz\n", io::MeshFormat::Stl)
+            .find("bad.mesh:") == 0);
+  std::string not_finite = ascii;
+  not_finite.replace(not_finite.find("vertex ") + 7, 1, "nan ");
+  CHECK(refusal(not_finite).find("facet 0 has a non-finite coordinate") != std::string::npos);
+}
