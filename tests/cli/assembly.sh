@@ -5,7 +5,8 @@
 # target proportional to its area; the joined result must be a valid quad
 # mesh with the input's components and genus, within ±15 % of the target,
 # every part's quads where that part is, and commands.sh must re-run every
-# part to the same bytes. The per-stage tools still refuse several components.
+# part to the same bytes; a part of 4 vertices is remeshed too. The per-stage
+# tools still refuse several components.
 source "$(dirname "$0")/lib.sh"
 
 ssq-generate -q sphere --subdivisions 3 -o sphere.obj
@@ -48,6 +49,17 @@ sh work/commands.sh 2> rerun.err || fail "commands.sh failed: $(tail -1 rerun.er
 for k in 1 2 3; do
   cmp -s "first.$k.obj" "work/component.$k.quads.obj" || fail "commands.sh remeshed component $k differently"
 done
+
+# A part as coarse as a tetrahedron (4 vertices, too few for a complex with a
+# saddle) a tenth the size of the sphere beside it, given the fewest quads of any part (6): bisected
+# first, it gets a valid patch of quads too.
+printf 'v 3.1 0.1 0.1\nv 2.9 -0.1 0.1\nv 2.9 0.1 -0.1\nv 3.1 -0.1 -0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >tetrahedron.obj
+awk 'FNR == 1 { part++; base = count } /^v / { count++; print; next }
+     /^f / { printf "f %d %d %d\n", $2 + base, $3 + base, $4 + base }' sphere.obj tetrahedron.obj >with-tetrahedron.obj
+ssq-quadrangulate -q with-tetrahedron.obj -o small-part.obj --target-faces 200 --keep small 2> small.err ||
+  fail "the driver failed on a part of 4 vertices: $(tail -1 small.err)"
+jq -e '.valid and .topology.components == 2' small/quality.json >/dev/null ||
+  fail "sphere and tetrahedron: $(jq -c '[.failures, .topology.components]' small/quality.json)"
 
 # One stage alone still needs one connected surface.
 expect_status 65 ssq-laplace assembly.obj -o L.mtx

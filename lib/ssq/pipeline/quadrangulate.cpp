@@ -64,6 +64,10 @@ constexpr double kCloseHausdorff = 0.005;
 constexpr double kBandShortfall = 0.85;
 // The fewest quads a component of an assembly is given (a cube's 6).
 constexpr int kLeastComponentFaces = 6;
+// The default target's floor, and the finest a surface is bisected for
+// whatever the target: a complex with a saddle needs more vertices than a
+// tetrahedron's 4, which a small part of an assembly may have.
+constexpr int kLeastSamplingFaces = 64;
 // Each layout of smaller patches tried has this fraction of the previous
 // one's d (rounded, at least 2): 8, 5, 3 by default, about 2.6 and 7 times
 // the patches.
@@ -532,7 +536,7 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   // surface in these triangles, and the result is measured against the input.
   std::string surface = input;
   int surface_vertices = n;
-  const double long_edge = mesh::long_edge_length(mesh, report.target_faces);
+  const double long_edge = mesh::long_edge_length(mesh, std::max(report.target_faces, kLeastSamplingFaces));
   const bool bisect = options.bisection == Bisection::Always
                           ? mesh::longest_edge_length(mesh) > long_edge
                           : options.bisection == Bisection::Automatic && mesh::is_coarse_tessellation(mesh, long_edge);
@@ -660,7 +664,7 @@ std::vector<int> layout_densities(int preferred, int smaller_layouts) {
 }
 
 int default_target_faces(int input_vertices) {
-  return std::max(64, static_cast<int>(std::lround(0.6 * input_vertices)));
+  return std::max(kLeastSamplingFaces, static_cast<int>(std::lround(0.6 * input_vertices)));
 }
 
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
