@@ -54,9 +54,10 @@ done
 # saddle) a tenth the size of the sphere beside it, given the fewest quads of any part (6): bisected
 # first, it gets a valid patch of quads too.
 printf 'v 3.1 0.1 0.1\nv 2.9 -0.1 0.1\nv 2.9 0.1 -0.1\nv 3.1 -0.1 -0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >tetrahedron.obj
+ssq-generate -q sphere --subdivisions 2 -o coarse-sphere.obj
 awk 'FNR == 1 { part++; base = count } /^v / { count++; print; next }
-     /^f / { printf "f %d %d %d\n", $2 + base, $3 + base, $4 + base }' sphere.obj tetrahedron.obj >with-tetrahedron.obj
-ssq-quadrangulate -q with-tetrahedron.obj -o small-part.obj --target-faces 200 --keep small 2> small.err ||
+     /^f / { printf "f %d %d %d\n", $2 + base, $3 + base, $4 + base }' coarse-sphere.obj tetrahedron.obj >with-tetrahedron.obj
+ssq-quadrangulate -q with-tetrahedron.obj -o small-part.obj --target-faces 100 --keep small 2> small.err ||
   fail "the driver failed on a part of 4 vertices: $(tail -1 small.err)"
 jq -e '.valid and .topology.components == 2' small/quality.json >/dev/null ||
   fail "sphere and tetrahedron: $(jq -c '[.failures, .topology.components]' small/quality.json)"

@@ -226,7 +226,8 @@ PolygonSoup parse_ascii_stl(const std::string& bytes, const std::string& source)
       face.push_back(welder.vertex(p, soup.faces.size()));
     } else if (key == "endfacet") {
       if (!in_facet) in.fail("'endfacet' outside a facet");
-      if (face.size() != 3) in.fail("facet " + std::to_string(soup.faces.size()) + " has " + std::to_string(face.size()) + " vertices, not 3");
+      if (face.size() != 3)
+        in.fail("facet " + std::to_string(soup.faces.size()) + " has " + std::to_string(face.size()) + " vertices, not 3");
       soup.faces.push_back(face);
       in_facet = false;
     } else if (key == "endsolid") {

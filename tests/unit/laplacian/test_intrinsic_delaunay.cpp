@@ -1,6 +1,5 @@
 #include <catch2/catch.hpp>
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <random>
 
@@ -52,19 +51,22 @@ void check_intrinsic_delaunay(const mesh::TriMesh& m) {
   const IntrinsicTriangulation t = laplacian::intrinsic_delaunay(m);
   REQUIRE(t.num_halfedges() == m.num_halfedges());
   CHECK(triangulation_area(t) == Approx(m.surface_area()).epsilon(1e-9));
+  // Counted, then checked once: the wheel has 167,670 half-edges.
+  int bad_twins = 0, not_delaunay = 0;
   for (int h = 0; h < t.num_halfedges(); ++h) {
-    REQUIRE(t.twin[h] != h);
-    if (t.twin[h] < 0) continue;
-    CHECK(t.twin[t.twin[h]] == h);
-    CHECK(t.length[t.twin[h]] == t.length[h]);
-    CHECK(t.tail[t.twin[h]] == t.head(h));
-    CHECK(laplacian::cotangent_opposite(t, h) + laplacian::cotangent_opposite(t, t.twin[h]) >= -1e-10);
+    const int twin = t.twin[h];
+    if (twin < 0) continue;
+    bad_twins += twin == h || t.twin[twin] != h || t.length[twin] != t.length[h] || t.tail[twin] != t.head(h);
+    not_delaunay += laplacian::cotangent_opposite(t, h) + laplacian::cotangent_opposite(t, twin) < -1e-10;
   }
+  CHECK(bad_twins == 0);
+  CHECK(not_delaunay == 0);
   const auto L = laplacian::stiffness_matrix(m, laplacian::Weights::IntrinsicDelaunay);
   CHECK(negative_off_diagonals(L, 1e-12 * L.diagonal().maxCoeff()) == 0);
   const Eigen::VectorXd row_sums = L * Eigen::VectorXd::Ones(m.num_vertices());
   CHECK(row_sums.cwiseAbs().maxCoeff() < 1e-12 * L.diagonal().maxCoeff());
-  CHECK((Eigen::MatrixXd(L) - Eigen::MatrixXd(L).transpose()).norm() == 0.0);
+  const laplacian::SparseMatrix asymmetry = L - laplacian::SparseMatrix(L.transpose());
+  CHECK(asymmetry.norm() == 0.0);
 }
 
 }  // namespace
