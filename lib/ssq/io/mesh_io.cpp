@@ -30,11 +30,15 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 // A binary STL is an 80-byte header, a triangle count and 50 bytes per triangle.
-bool is_binary_stl(const std::string& bytes) {
-  if (bytes.size() < 84) return false;
+// \pre bytes.size() >= 84.
+std::uint32_t binary_stl_count(const std::string& bytes) {
   std::uint32_t count;
   std::memcpy(&count, bytes.data() + 80, 4);
-  return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(count);
+  return count;
+}
+std::uint64_t binary_stl_size(std::uint32_t count) { return 84 + 50 * static_cast<std::uint64_t>(count); }
+bool is_binary_stl(const std::string& bytes) {
+  return bytes.size() >= 84 && bytes.size() == binary_stl_size(binary_stl_count(bytes));
 }
 
 MeshFormat sniff(const std::string& bytes, const std::string& path) {
@@ -186,8 +190,7 @@ class CornerWelder {
 };
 
 PolygonSoup parse_binary_stl(const std::string& bytes, const std::string& source) {
-  std::uint32_t count;
-  std::memcpy(&count, bytes.data() + 80, 4);
+  const std::uint32_t count = binary_stl_count(bytes);
   CornerWelder welder(source);
   PolygonSoup soup;
   soup.faces.reserve(count);
@@ -250,10 +253,9 @@ PolygonSoup parse_stl(const std::string& bytes, const std::string& source) {
   if (bytes.compare(0, 5, "solid") == 0 && bytes.find("facet") != std::string::npos)
     return parse_ascii_stl(bytes, source);
   if (bytes.size() >= 84) {
-    std::uint32_t count;
-    std::memcpy(&count, bytes.data() + 80, 4);
+    const std::uint32_t count = binary_stl_count(bytes);
     malformed(source, "binary STL of " + std::to_string(count) + " triangles needs " +
-                          std::to_string(84 + 50 * static_cast<std::uint64_t>(count)) + " bytes, the file has " +
+                          std::to_string(binary_stl_size(count)) + " bytes, the file has " +
                           std::to_string(bytes.size()) + " (truncated?)");
   }
   return parse_ascii_stl(bytes, source);

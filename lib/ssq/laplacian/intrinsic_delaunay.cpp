@@ -1,5 +1,7 @@
 #include "ssq/laplacian/intrinsic_delaunay.h"
 
+#include "ssq/laplacian/stiffness.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +34,7 @@ double cotangent_opposite(const IntrinsicTriangulation& t, int h) {
   if (a < b) std::swap(a, b);
   const double sixteen_area_sq = (a + (b + e)) * (e - (a - b)) * (e + (a - b)) * (a + (b - e));
   const double sine = 0.5 * std::sqrt(std::max(0.0, sixteen_area_sq));  // 2·area = p·q·sin
-  return cosine / std::max(sine, 1e-8 * p * q);
+  return clamped_cotangent(cosine, sine, p, q);
 }
 
 namespace {

@@ -37,7 +37,7 @@ IntrinsicTriangulation intrinsic_triangulation(const mesh::TriMesh& mesh);
 IntrinsicTriangulation intrinsic_delaunay(const mesh::TriMesh& mesh);
 
 // Cotangent of the angle opposite half-edge h, from the edge lengths of its
-// face (clamped as laplacian::cotangent_opposite is).
+// face (clamped by laplacian::clamped_cotangent, as the mesh's own are).
 double cotangent_opposite(const IntrinsicTriangulation& t, int h);
 
 }  // namespace ssq::laplacian

@@ -8,14 +8,14 @@
 
 namespace ssq::laplacian {
 
+double clamped_cotangent(double scaled_cosine, double scaled_sine, double a, double b) {
+  return scaled_cosine / std::max(scaled_sine, 1e-8 * a * b);
+}
+
 double cotangent_opposite(const mesh::TriMesh& mesh, int h) {
   const Eigen::Vector3d o = mesh.position(mesh.opposite(h));
   const Eigen::Vector3d a = mesh.position(mesh.tail(h)) - o, b = mesh.position(mesh.head(h)) - o;
-  const double cosine = a.dot(b), sine = a.cross(b).norm();
-  // cot = cos/sin with sin floored relative to |a||b|: a sliver cannot produce
-  // an infinite weight, only a large one (|cot| ≤ 1e8).
-  const double floor = 1e-8 * a.norm() * b.norm();
-  return cosine / std::max(sine, floor);
+  return clamped_cotangent(a.dot(b), a.cross(b).norm(), a.norm(), b.norm());
 }
 
 namespace {

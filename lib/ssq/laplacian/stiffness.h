@@ -25,4 +25,9 @@ SparseMatrix stiffness_matrix(const mesh::TriMesh& mesh, Weights weights = Weigh
 // Cotangent of the angle opposite half-edge h (clamped as above).
 double cotangent_opposite(const mesh::TriMesh& mesh, int h);
 
+// cot = cosine / sine for a corner between sides of lengths a and b, both
+// given scaled by a·b, the sine floored at 1e-8·a·b: a sliver gives a large
+// weight, never an infinite one (|cot| ≤ 1e8).
+double clamped_cotangent(double scaled_cosine, double scaled_sine, double a, double b);
+
 }  // namespace ssq::laplacian
