@@ -11,9 +11,10 @@ second try's with stretch-minimizing charts). Asserts, for valid
 candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
  - none is within 2 % of the bounding-box diagonal of the input when the
    choice is not, within ±15 % of the face target when the choice is not,
+   at most 25 degrees of angle sigma before fairing when the choice is not,
    or else a step of remoteness closer to the input than the choice (steps
-   of a factor 2 from 1 %);
- - unless the choice ended the search (valid, within 1 %, on target, angle
+   of a factor 2 from 0.5 %);
+ - unless the choice ended the search (valid, within 0.5 %, on target, angle
    sigma at most 25 degrees before fairing: the rest of its batch ran but
    was not considered), none of the choice's own
    layout that ranks the same so far, from a bijective parameterization if
@@ -29,11 +30,12 @@ import sys
 
 def remoteness(quality):
     h = quality["distance"]["hausdorff_relative"]
-    return 0 if h <= 0.01 else 1 + math.floor(math.log(h / 0.01) / math.log(2))
+    return 0 if h <= 0.005 else 1 + math.floor(math.log(h / 0.005) / math.log(2))
 
 
 def rank(candidate):
-    return (candidate["hausdorff"] > 0.02, not candidate["on_target"], candidate["remoteness"])
+    return (candidate["hausdorff"] > 0.02, not candidate["on_target"], candidate["angle_sigma"] > 25,
+            candidate["remoteness"])
 
 
 def main(folder):
@@ -66,7 +68,7 @@ def main(folder):
         if not c["valid"]:
             continue
         if rank(c) < rank(choice):
-            sys.exit(f"{c['file']} is valid and within 2 %, on target or a step closer to the input than the choice {choice['file']}")
+            sys.exit(f"{c['file']} is valid and within 2 %, on target, settled (sigma <= 25) or a step closer to the input than the choice {choice['file']}")
         final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"] and choice["angle_sigma"] <= 25
         alike = (not final and c["layout"] == choice["layout"] and rank(c) == rank(choice) and
                  (c["bijective"] or not choice["bijective"]))

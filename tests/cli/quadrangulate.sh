@@ -5,7 +5,8 @@
 # --require-valid writes only valid results; a large target widens the band,
 # and past --max-band-pairs the band is extrapolated by Weyl's law;
 # among valid candidates the closest to the input is chosen, and a grid
-# wound round a thin torus's tube does not end the search.
+# wound round a thin torus's tube does not end the search nor, on a genus-8
+# surface, win over farther grids that are not wound.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -92,7 +93,7 @@ else
   grep -q "gave a valid quad mesh" strict.err || fail "--require-valid: $(tail -1 strict.err)"
 fi
 echo "spot: valid $valid, --require-valid exit $status"
-# Unless the result is valid and within 1 % of the input (which ends the
+# Unless the result is valid and within 0.5 % of the input (which ends the
 # search), no valid candidate tried that ranks as high otherwise has quads of
 # a smaller angle sigma than the choice (tests/cli/driver_choice.py).
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" spotwork >/dev/null || fail "the choice among spot's candidates"
@@ -105,6 +106,15 @@ jq -e '.valid and .angles.sigma <= 10 and .valence.extraordinary == 0' tubework/
   fail "thin torus: $(jq -c '[.valid, .angles.sigma, .valence.extraordinary]' tubework/quality.json)"
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" tubework >/dev/null || fail "the choice among the thin torus's candidates"
 echo "thin torus: angle sigma $(jq .angles.sigma tubework/quality.json)"
+# No candidate of a genus-8 surface is valid within 0.5 %: one 0.48 % away
+# at 25.3° before fairing (17.5° after) ranks below one within 25° (0.74 %
+# at 16.3°, then 5.4°).
+ssq-generate -q genus --genus 8 -o genus8.obj
+ssq-quadrangulate -q genus8.obj -o genus8.quads.obj --keep genus8work 2>/dev/null || fail "ssq-quadrangulate on genus 8 failed"
+jq -e '.valid and .angles.sigma <= 10' genus8work/quality.json >/dev/null ||
+  fail "genus 8: $(jq -c '[.valid, .angles.sigma, .distance.hausdorff_relative]' genus8work/quality.json)"
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" genus8work >/dev/null || fail "the choice among genus 8's candidates"
+echo "genus 8: angle sigma $(jq .angles.sigma genus8work/quality.json)"
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

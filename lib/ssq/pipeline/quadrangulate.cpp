@@ -32,9 +32,12 @@ namespace fs = std::filesystem;
 // Relaxed candidates of the ranking tried, best first, before settling for the least defective.
 constexpr std::size_t kRelaxationAttempts = 8;
 // A valid quad mesh this close to the input (Hausdorff distance over the
-// bounding-box diagonal) ends the search; a valid one that cuts across thin
-// features (a quad spanning a leg's tip is as valid as any) does not.
-constexpr double kFaithfulHausdorff = 0.01;
+// bounding-box diagonal: issue 5's target) ends the search; a valid one that
+// cuts across thin features (a quad spanning a leg's tip is as valid as any)
+// does not. At 1 %, the search stopped at bob's first candidate, 0.75 % away;
+// a later one is at 0.48 %, and universal_joint's at 0.62 % and 7.7° instead
+// of 0.77 % and 12.4°.
+constexpr double kFaithfulHausdorff = 0.005;
 // ... and so must a face count within this fraction of the target (with d × d
 // quads per patch, the face count moves in steps of (2d + 1) per patch).
 constexpr double kTargetTolerance = 0.15;
@@ -197,22 +200,28 @@ struct Attempt {
   // Farther than this, a protrusion is cut: that weighs more than the face target
   // (the bunny at 3,000 quads: 3,024 quads 23 % away, or 2,538 quads within 0.7 %).
   bool near() const { return hausdorff <= kAcceptableHausdorff; }
+  // Grid lines not wound or sheared throughout (see kSettledAngleSigma): this
+  // weighs more than closeness (a genus-8 surface: 0.48 % away at 25.3°, faired
+  // to 17.5°, or 0.74 % at 16.3°, faired to 5.4°).
+  bool settled() const { return angle_sigma <= kSettledAngleSigma; }
   // Good enough to stop trying the others.
-  bool final() const { return failed_checks == 0 && faithful() && on_target && angle_sigma <= kSettledAngleSigma; }
+  bool final() const { return failed_checks == 0 && faithful() && on_target && settled(); }
   // Good enough not to try layouts of smaller patches.
   bool acceptable() const { return failed_checks == 0 && near() && on_target; }
   bool better_than(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), !bijective, defects, angle_sigma) <
-           std::make_tuple(other.failed_checks, !other.near(), !other.on_target, other.remoteness(), !other.bijective,
-                           other.defects, other.angle_sigma);
+    return std::make_tuple(failed_checks, !near(), !on_target, !settled(), remoteness(), !bijective, defects,
+                           angle_sigma) < std::make_tuple(other.failed_checks, !other.near(), !other.on_target,
+                                                          !other.settled(), other.remoteness(), !other.bijective,
+                                                          other.defects, other.angle_sigma);
   }
   // Across layouts: one of smaller patches replaces the preferred one only for
   // what that lacks (validity, nearness, the target, a step of closeness,
   // fewer defects), not for a distance smaller within the step, which smaller
   // patches pay for in irregular nodes and angles.
   bool improves_on(const Attempt& other) const {
-    return std::make_tuple(failed_checks, !near(), !on_target, remoteness(), defects) <
-           std::make_tuple(other.failed_checks, !other.near(), !other.on_target, other.remoteness(), other.defects);
+    return std::make_tuple(failed_checks, !near(), !on_target, !settled(), remoteness(), defects) <
+           std::make_tuple(other.failed_checks, !other.near(), !other.on_target, !other.settled(), other.remoteness(),
+                           other.defects);
   }
 };
 
@@ -418,10 +427,10 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh within 1 % Hausdorff distance of the input,
+  // the first valid quad mesh within 0.5 % Hausdorff distance of the input,
   // ±15 % of the face target and 25° of angle σ (before fairing) wins, else
   // the one failing fewest checks, within 2 % if any, on target if any,
-  // closest by steps (Attempt::remoteness), from a bijective
+  // within 25° of angle σ if any, closest by steps (Attempt::remoteness), from a bijective
   // parameterization if any, with the fewest flipped faces and inverted
   // corners, then the one of smallest angle σ (the earlier candidate on a
   // tie): within a step of closeness, angles tell quads apart
