@@ -7,7 +7,8 @@
 # valid result within 2 % ends the search before 3 x 3. The
 # choice is never farther from the input, by a step of remoteness, than any
 # valid candidate of any layout, and a search that ends at the first layout
-# makes no other.
+# makes no other; a layout asking for the patches the one before did is
+# skipped.
 source "$(dirname "$0")/lib.sh"
 
 spot="$SSQ_SOURCE/tests/data/spot.obj"
@@ -39,6 +40,17 @@ make_ellipsoid ellipsoid.obj
 ssq-quadrangulate -q ellipsoid.obj -o e.obj --target-faces 600 --keep e 2>/dev/null || fail "ssq-quadrangulate failed"
 jq -e '.valid and .distance.hausdorff_relative <= 0.01' e/quality.json >/dev/null || fail "ellipsoid: not within 1 %"
 ! ls -d e/layout.* >/dev/null 2>&1 || fail "the ellipsoid's search went on after a final result"
+# A genus-8 surface's patch target is raised as far as 5 x 5 quads per patch
+# allow, so its 5 x 5 layout asks for what the 8 x 8 one did: it is skipped
+# and 3 x 3 is tried (before, the search stopped there, 2.8 % away).
+ssq-generate -q genus --genus 8 --resolution 4 -o genus8.obj
+ssq-quadrangulate genus8.obj -o genus8.quads.obj --keep genus8 2>genus8.err || fail "ssq-quadrangulate on genus 8 failed"
+grep -q "the 5×5 layout asks for the same [0-9]* patches as the one before: trying 3×3" genus8.err ||
+  fail "genus 8: the 5 x 5 layout was not skipped: $(grep 'layout\|trying' genus8.err)"
+[ ! -e genus8/layout.5/select.json ] && [ -e genus8/layout.3/select.json ] || fail "genus 8: layouts $(ls -d genus8/layout.*)"
+jq -e '.valid and .distance.hausdorff_relative <= 0.02' genus8/quality.json >/dev/null ||
+  fail "genus 8: $(jq -c '[.valid, .distance.hausdorff_relative]' genus8/quality.json)"
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" genus8 >/dev/null || fail "the choice among genus 8's layouts"
 # commands.sh re-runs every layout to the same bytes.
 cp all.obj first.obj
 sh all/commands.sh 2>/dev/null || fail "commands.sh failed"

@@ -563,20 +563,39 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   std::size_t tried = 0;
   const std::vector<int> densities = layout_densities(options.preferred_density, options.smaller_layouts);
   std::optional<double> previous_eigenvalue;
+  int previous_target_patches = 0;
+  bool skipped = false;  // the layout before asked for the same patches as its predecessor
   for (std::size_t k = 0; k < densities.size() && !(best && best->acceptable()); ++k) {
     if (k > 0) {
-      log::info("no candidate at " + std::to_string(densities[k - 1]) + "×" + std::to_string(densities[k - 1]) +
-                " quads per patch is valid, within 2 % of the input and on target: trying " +
-                std::to_string(densities[k]) + "×" + std::to_string(densities[k]));
+      if (!skipped)
+        log::info("no candidate at " + std::to_string(densities[k - 1]) + "×" + std::to_string(densities[k - 1]) +
+                  " quads per patch is valid, within 2 % of the input and on target: trying " +
+                  std::to_string(densities[k]) + "×" + std::to_string(densities[k]));
       run.enter_subfolder("layout." + std::to_string(densities[k]));
     }
+    skipped = false;
     Layout layout = search_layout(run, options, surface, surface_vertices, input, report.target_faces, densities[k],
                                   previous_eigenvalue);
+    if (layout.repeats_previous && layout.target_patches == previous_target_patches) {
+      // A high-genus surface's patch target is raised as far as 5 × 5 quads
+      // per patch allow (select::target_patches), so the 5 × 5 layout may ask
+      // for what the 8 × 8 one did (the wheel simplified to 9,308 vertices:
+      // 223 patches for both); a smaller one still asks for more.
+      log::info("the " + std::to_string(densities[k]) + "×" + std::to_string(densities[k]) +
+                " layout asks for the same " + std::to_string(layout.target_patches) +
+                " patches as the one before" +
+                (k + 1 < densities.size() ? ": trying " + std::to_string(densities[k + 1]) + "×" +
+                                                std::to_string(densities[k + 1])
+                                          : ""));
+      skipped = true;
+      continue;
+    }
     if (layout.repeats_previous) {
       log::info("the band search reaches no higher frequency: no layout of smaller patches");
       break;
     }
     previous_eigenvalue = layout.eigenvalue;
+    previous_target_patches = layout.target_patches;
     tried += layout.tried;
     if (layout.best && (!best || layout.best->improves_on(*best))) {
       best = layout.best;
