@@ -3,10 +3,10 @@
 # it reports, and the driver's second try of its choice with them is taken
 # only by its rule (valid, on target, nearer the input, angle sigma at most
 # 1 degree worse) — on a 3:1:1 ellipsoid, whose conformal charts squeeze the
-# ends, it is, and it brings the quads 40 % nearer the input.
+# ends, it is, and it more than halves the Hausdorff distance.
 source "$(dirname "$0")/lib.sh"
 
-ssq-generate -q sphere --subdivisions 4 -o round.obj
+ssq-generate -q sphere --subdivisions 3 -o round.obj
 awk '/^v / { printf "v %.17g %.17g %.17g\n", 3 * $2, $3, $4; next } { print }' round.obj >long.obj
 
 ssq-quadrangulate -q long.obj -o long.quads.obj --keep work 2>/dev/null || fail "ssq-quadrangulate failed"
@@ -17,7 +17,7 @@ read -r h_harmonic s_harmonic _ < <(figures work/quality.harmonic.json)
 read -r h_stretched s_stretched valid < <(figures work/quality.json)
 echo "harmonic: Hausdorff $h_harmonic, sigma $s_harmonic; stretched: $h_stretched, $s_stretched"
 [ "$valid" = true ] || fail "the stretched result is not valid"
-python3 -c "import sys; sys.exit(0 if $h_stretched < 0.7 * $h_harmonic and $s_stretched <= $s_harmonic + 1 else 1)" ||
+python3 -c "import sys; sys.exit(0 if $h_stretched < 0.5 * $h_harmonic and $s_stretched <= $s_harmonic + 1 else 1)" ||
   fail "stretched: Hausdorff $h_stretched, sigma $s_stretched against $h_harmonic, $s_harmonic"
 jq -e '.stretch.rounds >= 1 and .stretch.after < .stretch.before' work/param.json >/dev/null ||
   fail "param.json's stretch: $(jq -c .stretch work/param.json)"
