@@ -564,16 +564,10 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
   const std::vector<int> densities = layout_densities(options.preferred_density, options.smaller_layouts);
   std::optional<double> previous_eigenvalue;
   int previous_target_patches = 0;
-  bool skipped = false;  // the layout before asked for the same patches as its predecessor
+  const auto grid = [&](std::size_t k) { return std::to_string(densities[k]) + "×" + std::to_string(densities[k]); };
+  const auto next = [&](std::size_t k) { return k + 1 < densities.size() ? ": trying " + grid(k + 1) : std::string(); };
   for (std::size_t k = 0; k < densities.size() && !(best && best->acceptable()); ++k) {
-    if (k > 0) {
-      if (!skipped)
-        log::info("no candidate at " + std::to_string(densities[k - 1]) + "×" + std::to_string(densities[k - 1]) +
-                  " quads per patch is valid, within 2 % of the input and on target: trying " +
-                  std::to_string(densities[k]) + "×" + std::to_string(densities[k]));
-      run.enter_subfolder("layout." + std::to_string(densities[k]));
-    }
-    skipped = false;
+    if (k > 0) run.enter_subfolder("layout." + std::to_string(densities[k]));
     Layout layout = search_layout(run, options, surface, surface_vertices, input, report.target_faces, densities[k],
                                   previous_eigenvalue);
     if (layout.repeats_previous && layout.target_patches == previous_target_patches) {
@@ -581,13 +575,8 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
       // per patch allow (select::target_patches), so the 5 × 5 layout may ask
       // for what the 8 × 8 one did (the wheel simplified to 9,308 vertices:
       // 223 patches for both); a smaller one still asks for more.
-      log::info("the " + std::to_string(densities[k]) + "×" + std::to_string(densities[k]) +
-                " layout asks for the same " + std::to_string(layout.target_patches) +
-                " patches as the one before" +
-                (k + 1 < densities.size() ? ": trying " + std::to_string(densities[k + 1]) + "×" +
-                                                std::to_string(densities[k + 1])
-                                          : ""));
-      skipped = true;
+      log::info("the " + grid(k) + " layout asks for the same " + std::to_string(layout.target_patches) +
+                " patches as the one before" + next(k));
       continue;
     }
     if (layout.repeats_previous) {
@@ -604,6 +593,9 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
     } else if (k == 0) {
       report.target_patches = layout.target_patches;
     }
+    if (k + 1 < densities.size() && !(best && best->acceptable()))
+      log::info("no candidate at " + grid(k) + " quads per patch is valid, within 2 % of the input and on target" +
+                next(k));
   }
   run.enter_subfolder("");
   if (!best)
