@@ -31,6 +31,11 @@ int main(int argc, char** argv) {
                   "distance and on target (0: never)")
       ->check(CLI::Range(0, 4))
       ->capture_default_str();
+  app->add_option("--larger-targets", options.larger_targets,
+                  "With the default target only: when the result is not valid, run again at 2, 4, ... times the "
+                  "target, this many times at most, and take the first valid result (0: never)")
+      ->check(CLI::Range(0, 4))
+      ->capture_default_str();
   const std::map<std::string, pipeline::Bisection> bisections = {{"auto", pipeline::Bisection::Automatic},
                                                                  {"always", pipeline::Bisection::Always},
                                                                  {"never", pipeline::Bisection::Never}};

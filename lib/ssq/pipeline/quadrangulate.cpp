@@ -466,19 +466,86 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   return layout;
 }
 
-// The result measured against the input (its verdict is the report's) and
-// copied to the output; with --require-valid an invalid one is refused,
-// `refusal` followed by the first failed check.
-void deliver(Runner& run, const QuadrangulateOptions& options, const std::string& input, const std::string& quads,
-             const std::string& refusal, QuadrangulateReport& report) {
+// What a run of the stages leaves to deliver: the quads, their
+// parameterization (none for an assembly: each part has its own) and what
+// --require-valid says when they are not valid.
+struct Result {
+  std::string quads, param, refusal;
+};
+
+// The result measured against the input: its verdict is the report's.
+void measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
+                    const std::string& quads, QuadrangulateReport& report) {
   run.stage("quality of the result", "ssq-quality",
             {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
   const io::Json quality = io::read_document(run.file("quality.json"), "quality");
   report.valid = quality["valid"].get<bool>();
   report.failures = quality["failures"].get<std::vector<std::string>>();
+}
+
+// The measured result copied to the output; with --require-valid an invalid
+// one is refused, `refusal` followed by the first failed check.
+void deliver(Runner& run, const QuadrangulateOptions& options, const Result& result,
+             const QuadrangulateReport& report) {
   if (options.require_valid && !report.valid)
-    throw StageFailed(refusal + report.failures.front() + "); nothing written" + run.where(), 1);
-  run.copy(quads, fs::absolute(options.output).string());
+    throw StageFailed(result.refusal + report.failures.front() + "); nothing written" + run.where(), 1);
+  run.copy(result.quads, fs::absolute(options.output).string());
+  if (!result.param.empty()) run.copy(result.param, run.file("param.json"));
+}
+
+// The options a nested ssq-quadrangulate (an assembly's part, a larger
+// target) is given besides its input, output, target and work folder.
+std::vector<std::string> forwarded_options(const QuadrangulateOptions& options) {
+  const char* bisection = options.bisection == Bisection::Always  ? "always"
+                          : options.bisection == Bisection::Never ? "never"
+                                                                  : "auto";
+  return {"--density", std::to_string(options.preferred_density), "--smaller-layouts",
+          std::to_string(options.smaller_layouts), "--bisect", bisection, "--coarse-vertices",
+          std::to_string(options.coarse_vertices), "--max-band-pairs", std::to_string(options.max_band_pairs),
+          "--candidates", std::to_string(options.fine_pairs), "--stretch-rounds",
+          std::to_string(options.stretch_rounds), "--threads", std::to_string(options.threads)};
+}
+
+// With the default target, an invalid result is tried again at 2, 4, ...
+// times the target (QuadrangulateOptions::larger_targets), each a nested
+// ssq-quadrangulate in target.N/ of the work folder; the first valid one
+// replaces it. A mesh about as coarse as its genus allows has too few quads
+// for a valid layout at 0.6 quads per vertex: 3holes simplified to 359
+// vertices (genus 3; 215 quads wanted, an inverted corner) is valid at 430,
+// fertility at 449 vertices (genus 4) at 538. A user's own target is kept.
+std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& options, const std::string& input,
+                                    const Result& invalid, QuadrangulateReport& report) {
+  const std::string extension = fs::path(options.output).extension().string();
+  const std::vector<std::string> forwarded = forwarded_options(options);
+  int target = report.target_faces;
+  for (int k = 0; k < options.larger_targets; ++k) {
+    target *= 2;
+    const std::string folder = run.file("target." + std::to_string(target));
+    const Result raised{folder + "/quads" + extension, invalid.param.empty() ? "" : folder + "/param.json",
+                        invalid.refusal};
+    std::vector<std::string> args = {input, "-o", raised.quads, "--target-faces", std::to_string(target), "--keep",
+                                     folder};
+    args.insert(args.end(), forwarded.begin(), forwarded.end());
+    log::info("the result is not valid (" + report.failures.front() + "): trying " + std::to_string(target) +
+              " quads");
+    const StageRun nested = run.execute("the pipeline at " + std::to_string(target) + " quads", "ssq-quadrangulate", args);
+    run.record(nested);
+    if (nested.status != 0) continue;  // its stages' failures are its own; the result so far stands
+    const io::Json record = io::read_document(folder + "/pipeline.json", "pipeline");
+    if (!record["valid"].get<bool>()) continue;
+    report.raised_from = report.target_faces;
+    report.target_faces = target;
+    report.target_patches = record["target_patches"].get<int>();
+    report.density = record.value("density", 0);
+    report.grid_density = record.value("grid_density", 0);
+    report.stretched = record.value("stretched", false);
+    report.choice = record["winner"];
+    if (record.contains("components")) report.components = record["components"];
+    return raised;
+  }
+  log::info("no larger target gave a valid quad mesh: the result at " + std::to_string(report.target_faces) +
+            " quads stands");
+  return std::nullopt;
 }
 
 // The chosen complex relaxed again with stretch-minimizing charts (ssq-relax
@@ -537,8 +604,8 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
 }
 
 // The pipeline on one connected surface `mesh` (read from `input`).
-void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
-                           const std::string& input, QuadrangulateReport& report) {
+Result quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
+                             const std::string& input, QuadrangulateReport& report) {
   const int n = mesh.num_vertices();
   // A CAD tessellation's slivers, cut where they are longer than two target
   // quads (mesh/split_long_edges.h); every later stage works on the same
@@ -614,24 +681,21 @@ void quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, con
           ? stretch_choice(run, options, surface, input, *best, quads, report.target_faces)
           : std::nullopt;
   report.stretched = stretched.has_value();
-  deliver(run, options, input, stretched ? stretched->quads : quads,
-          "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ", report);
-  run.copy(stretched ? stretched->param : best->param, run.file("param.json"));
+  return {stretched ? stretched->quads : quads, stretched ? stretched->param : best->param,
+          "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: "};
 }
 
 // An assembly: each connected component through its own ssq-quadrangulate
 // (every stage needs one connected surface), with a share of the face target
 // proportional to its area so that quads are alike in size across parts,
 // then the parts' quads joined in component order and measured together.
-void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
-                              const std::string& input, QuadrangulateReport& report) {
+Result quadrangulate_components(Runner& run, const QuadrangulateOptions& options, const mesh::TriMesh& mesh,
+                                const std::string& input, QuadrangulateReport& report) {
   const std::vector<mesh::Component> components = mesh::split_components(mesh);
   double total_area = 0;
   for (const mesh::Component& c : components) total_area += c.area;
   const std::string extension = fs::path(options.output).extension().string();
-  const char* bisection = options.bisection == Bisection::Always  ? "always"
-                          : options.bisection == Bisection::Never ? "never"
-                                                                  : "auto";
+  const std::vector<std::string> forwarded = forwarded_options(options);
   std::vector<mesh::PolygonSoup> parts;
   report.components = io::Json::array();
   double largest = -1;
@@ -644,13 +708,8 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
     const int target = std::max(kLeastComponentFaces, static_cast<int>(std::lround(report.target_faces *
                                                                                    components[i].area / total_area)));
     std::vector<std::string> args = {part, "-o", quads, "--target-faces", std::to_string(target), "--keep",
-                                     run.file(name), "--density", std::to_string(options.preferred_density), "--smaller-layouts",
-                                     std::to_string(options.smaller_layouts),
-                                     "--bisect", bisection, "--coarse-vertices", std::to_string(options.coarse_vertices),
-                                     "--max-band-pairs", std::to_string(options.max_band_pairs),
-                                     "--candidates", std::to_string(options.fine_pairs),
-                                     "--stretch-rounds", std::to_string(options.stretch_rounds),
-                                     "--threads", std::to_string(options.threads)};
+                                     run.file(name)};
+    args.insert(args.end(), forwarded.begin(), forwarded.end());
     if (options.require_valid) args.push_back("--require-valid");
     run.stage("component " + std::to_string(i + 1) + " of " + std::to_string(components.size()) + " (" +
                   std::to_string(components[i].soup.V.rows()) + " vertices)",
@@ -671,7 +730,7 @@ void quadrangulate_components(Runner& run, const QuadrangulateOptions& options, 
   const std::string quads = run.file("quads" + extension);
   io::write_mesh(quads, mesh::concatenate(parts));
   run.note("quads" + extension + ": the components' quads joined in order, written by ssq-quadrangulate");
-  deliver(run, options, input, quads, "the joined components are not a valid quad mesh (", report);
+  return {quads, "", "the joined components are not a valid quad mesh ("};
 }
 
 }  // namespace
@@ -723,10 +782,16 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   } cleanup{folder, !options.keep_folder.empty()};
 
   Runner run(options, report, folder);
-  if (mesh.num_components() > 1)
-    quadrangulate_components(run, options, mesh, input, report);
-  else
-    quadrangulate_surface(run, options, mesh, input, report);
+  Result result = mesh.num_components() > 1 ? quadrangulate_components(run, options, mesh, input, report)
+                                            : quadrangulate_surface(run, options, mesh, input, report);
+  measure_result(run, options, input, result.quads, report);
+  if (!report.valid && !options.target_faces && !options.target_vertices) {
+    if (std::optional<Result> raised = larger_target(run, options, input, result, report)) {
+      result = std::move(*raised);
+      measure_result(run, options, input, result.quads, report);
+    }
+  }
+  deliver(run, options, result, report);
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
   io::write_document(run.file("pipeline.json"), to_json(report));
@@ -740,6 +805,7 @@ io::Json to_json(const QuadrangulateReport& report) {
         {{"name", s.name}, {"command", s.command}, {"wall_seconds", s.wall_seconds}, {"peak_memory_kb", s.peak_memory_kb}});
   io::Json document = io::document_header("pipeline", 1, "ssq-quadrangulate", io::Json::object());
   document["target_faces"] = report.target_faces;
+  if (report.raised_from) document["target_raised_from"] = *report.raised_from;
   document["target_patches"] = report.target_patches;
   if (report.density) document["density"] = report.density;
   if (report.grid_density) document["grid_density"] = report.grid_density;

@@ -40,6 +40,10 @@ struct QuadrangulateOptions {
   // the previous one is valid, within 2 % Hausdorff distance of the input and
   // within ±15 % of the target.
   int smaller_layouts = 2;
+  // With the default target only: when the result is not valid, the whole
+  // pipeline again at 2, 4, ... times the target, up to this many times, the
+  // first valid result taken (0: never).
+  int larger_targets = 2;
   Bisection bisection = Bisection::Automatic;
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
@@ -55,6 +59,9 @@ struct StageRecord {
 struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
+  // The default target, when no candidate at it was valid and the result
+  // comes from a larger one (target_faces; QuadrangulateOptions::larger_targets).
+  std::optional<int> raised_from;
   int target_patches = 0;
   int density = 0;  // the d × d of the chosen layout (0: none chosen, or an assembly)
   // The N × N quads per patch of the output grid, from the face target and the
