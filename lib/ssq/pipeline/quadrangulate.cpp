@@ -175,13 +175,19 @@ class Runner {
   std::string script_ = "#!/bin/sh\n# The stages ssq-quadrangulate ran, in order; each can be re-run on its own.\nset -e\n";
 };
 
+// Flipped faces + inverted corners + degenerate quads of an ssq-quality report.
+long defects_of(const io::Json& quality) {
+  return quality["flipped_faces"].get<long>() + quality["jacobian"]["inverted_corners"].get<long>() +
+         quality["sides"]["degenerate_quads"].get<long>();
+}
+
 // A candidate's quad mesh and how good it is.
 struct Attempt {
   std::string complex, param, quads, quality_file;
   io::Json candidate, quality;
   std::size_t failed_checks = 0;  // 0: valid
   bool bijective = false;          // the relaxation reached a bijective parameterization with separate arcs
-  long defects = 0;                // flipped faces + inverted corners
+  long defects = 0;                // defects_of(quality)
   double hausdorff = 0;            // relative to the bounding-box diagonal
   double angle_sigma = 0;          // of the quads' corner angles, degrees (unfaired)
   bool on_target = false;          // quads within ±15 % of the target
@@ -294,9 +300,7 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     attempt.angle_sigma = attempt.quality["angles"]["sigma"].get<double>();
     attempt.on_target = std::abs(attempt.quality["quad"]["quads"].get<double>() - context.target_faces) <=
                         kTargetTolerance * context.target_faces;
-    attempt.defects = attempt.quality["flipped_faces"].get<long>() +
-                      attempt.quality["jacobian"]["inverted_corners"].get<long>() +
-                      attempt.quality["sides"]["degenerate_quads"].get<long>();
+    attempt.defects = defects_of(attempt.quality);
     out.attempt = attempt;
   } catch (...) {
     out.error = std::current_exception();
@@ -513,10 +517,15 @@ std::vector<std::string> forwarded_options(const QuadrangulateOptions& options) 
 // for a valid layout at 0.6 quads per vertex: 3holes simplified to 359
 // vertices (genus 3; 215 quads wanted, an inverted corner) is valid at 430,
 // fertility at 449 vertices (genus 4) at 538. A user's own target is kept.
+// Each further doubling is tried only if the one before left fewer defects than the
+// result before it: where more quads do not help (a dumbbell's neck sampled
+// in needles: 21 defects at the default target, 82 at twice it), a run at 4
+// times the target would cost 3 times the rest.
 std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& options, const std::string& input,
                                     const Result& invalid, QuadrangulateReport& report) {
   const std::string extension = fs::path(options.output).extension().string();
   const std::vector<std::string> forwarded = forwarded_options(options);
+  long defects = defects_of(io::read_document(run.file("quality.json"), "quality"));
   int target = report.target_faces;
   for (int k = 0; k < options.larger_targets; ++k) {
     target *= 2;
@@ -526,13 +535,20 @@ std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& opt
     std::vector<std::string> args = {input, "-o", raised.quads, "--target-faces", std::to_string(target), "--keep",
                                      folder};
     args.insert(args.end(), forwarded.begin(), forwarded.end());
-    log::info("the result is not valid (" + report.failures.front() + "): trying " + std::to_string(target) +
-              " quads");
+    log::info((k == 0 ? "the result is not valid (" + report.failures.front() + "): " : std::string()) + "trying " +
+              std::to_string(target) + " quads");
     const StageRun nested = run.execute("the pipeline at " + std::to_string(target) + " quads", "ssq-quadrangulate", args);
     run.record(nested);
-    if (nested.status != 0) continue;  // its stages' failures are its own; the result so far stands
+    if (nested.status != 0) break;  // its stages' failures are its own; the result so far stands
     const io::Json record = io::read_document(folder + "/pipeline.json", "pipeline");
-    if (!record["valid"].get<bool>()) continue;
+    if (!record["valid"].get<bool>()) {
+      const long nested_defects = defects_of(io::read_document(folder + "/quality.json", "quality"));
+      log::info("at " + std::to_string(target) + " quads: " + std::to_string(nested_defects) + " defects, " +
+                std::to_string(defects) + " before");
+      if (nested_defects >= defects) break;
+      defects = nested_defects;
+      continue;
+    }
     report.raised_from = report.target_faces;
     report.target_faces = target;
     report.target_patches = record["target_patches"].get<int>();
