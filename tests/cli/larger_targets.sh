@@ -21,7 +21,7 @@ jq -e '.target_faces == 288 and .target_raised_from == 144 and .valid' auto/pipe
 jq -e '.valid and .topology.genus == 3' auto/quality.json >/dev/null ||
   fail "the result is not a valid genus-3 quad mesh: $(jq -c '[.failures, .topology.genus]' auto/quality.json)"
 cmp -s auto.obj auto/target.288/quads.obj || fail "the output is not the run at 288 quads"
-cmp -s auto/param.json auto/target.288/param.json || fail "param.json is not the run at 288 quads'"
+cmp -s auto/param.json auto/target.288/param.json || fail "param.json is not the run at 288 quads"
 faces=$(grep -c '^f ' auto.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 288) <= 0.15 * 288 else 1)" || fail "$faces faces for 288"
 # The nested run is a driver's folder like any: its choice follows the ranking.

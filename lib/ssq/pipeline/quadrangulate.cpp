@@ -477,14 +477,15 @@ struct Result {
   std::string quads, param, refusal;
 };
 
-// The result measured against the input: its verdict is the report's.
-void measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
-                    const std::string& quads, QuadrangulateReport& report) {
+// The result measured against the input (quality.json): its verdict is the report's.
+io::Json measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
+                        const std::string& quads, QuadrangulateReport& report) {
   run.stage("quality of the result", "ssq-quality",
             {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
-  const io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  io::Json quality = io::read_document(run.file("quality.json"), "quality");
   report.valid = quality["valid"].get<bool>();
   report.failures = quality["failures"].get<std::vector<std::string>>();
+  return quality;
 }
 
 // The measured result copied to the output; with --require-valid an invalid
@@ -521,11 +522,13 @@ std::vector<std::string> forwarded_options(const QuadrangulateOptions& options) 
 // result before it: where more quads do not help (a dumbbell's neck sampled
 // in needles: 21 defects at the default target, 82 at twice it), a run at 4
 // times the target would cost 3 times the rest.
+// The nested run measured its quads against the same input: its quality.json
+// becomes the result's, and its verdict the report's.
 std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& options, const std::string& input,
-                                    const Result& invalid, QuadrangulateReport& report) {
+                                    const Result& invalid, const io::Json& quality, QuadrangulateReport& report) {
   const std::string extension = fs::path(options.output).extension().string();
   const std::vector<std::string> forwarded = forwarded_options(options);
-  long defects = defects_of(io::read_document(run.file("quality.json"), "quality"));
+  long defects = defects_of(quality);
   int target = report.target_faces;
   for (int k = 0; k < options.larger_targets; ++k) {
     target *= 2;
@@ -557,6 +560,9 @@ std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& opt
     report.stretched = record.value("stretched", false);
     report.choice = record["winner"];
     if (record.contains("components")) report.components = record["components"];
+    report.valid = true;
+    report.failures.clear();
+    run.copy(folder + "/quality.json", run.file("quality.json"));
     return raised;
   }
   log::info("no larger target gave a valid quad mesh: the result at " + std::to_string(report.target_faces) +
@@ -800,13 +806,10 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   Runner run(options, report, folder);
   Result result = mesh.num_components() > 1 ? quadrangulate_components(run, options, mesh, input, report)
                                             : quadrangulate_surface(run, options, mesh, input, report);
-  measure_result(run, options, input, result.quads, report);
-  if (!report.valid && !options.target_faces && !options.target_vertices) {
-    if (std::optional<Result> raised = larger_target(run, options, input, result, report)) {
+  const io::Json quality = measure_result(run, options, input, result.quads, report);
+  if (!report.valid && !options.target_faces && !options.target_vertices)
+    if (std::optional<Result> raised = larger_target(run, options, input, result, quality, report))
       result = std::move(*raised);
-      measure_result(run, options, input, result.quads, report);
-    }
-  }
   deliver(run, options, result, report);
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
