@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# ssq-fair: ssq-remesh's repair, fitting and fairing on any quad mesh lying on
-# its surface. The raw §5.3 samples of ssq-remesh --smooth 0 --fit 0 --fair 0,
+# ssq-fair: ssq-remesh's repair, fitting, fairing and offset on any quad mesh lying on
+# its surface. The raw §5.3 samples of ssq-remesh --smooth 0 --fit 0 --fair 0 --offset 0,
 # through ssq-fair, must be byte-identical to ssq-remesh with its defaults;
 # fairing alone must keep the faces (connectivity) and validity, and lower
 # the angle sigma; bad inputs are refused with nothing written.
@@ -13,15 +13,15 @@ ssq-msc -q ellipsoid.obj ellipsoid.eigs --vector 15 -o p.json
 ssq-dual -q ellipsoid.obj p.json -o d.json
 ssq-relax -q ellipsoid.obj d.json -o param.json
 ssq-remesh -q ellipsoid.obj param.json -d 8 -o remeshed.obj
-ssq-remesh -q ellipsoid.obj param.json -d 8 --smooth 0 --fit 0 --fair 0 -o raw.obj
+ssq-remesh -q ellipsoid.obj param.json -d 8 --smooth 0 --fit 0 --fair 0 --offset 0 -o raw.obj
 ssq-fair ellipsoid.obj raw.obj -o finished.obj 2>fair.err
 cmp -s remeshed.obj finished.obj || fail "ssq-fair on the raw samples differs from ssq-remesh's defaults"
 grep -q '^ssq-fair: fairing: corner angles ' fair.err || fail "no fairing summary: $(cat fair.err)"
 ssq-fair -q ellipsoid.obj - < raw.obj > finished.stdin.obj
 cmp -s finished.obj finished.stdin.obj || fail "stdin and file give different meshes"
 
-# Fairing only, on quads already repaired and fitted (as ssq-quadrangulate does).
-ssq-remesh -q ellipsoid.obj param.json -d 8 --fair 0 -o unfaired.obj
+# Fairing and the offset only, on quads already repaired and fitted (as ssq-quadrangulate does).
+ssq-remesh -q ellipsoid.obj param.json -d 8 --fair 0 --offset 0 -o unfaired.obj
 ssq-fair -q ellipsoid.obj unfaired.obj --smooth 0 --fit 0 --threads 1 -o faired.1.obj
 ssq-fair -q ellipsoid.obj unfaired.obj --smooth 0 --fit 0 --threads 2 -o faired.2.obj
 cmp -s faired.1.obj faired.2.obj || fail "the result depends on the thread count"

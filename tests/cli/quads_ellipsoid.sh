@@ -26,7 +26,7 @@ for case in d15 d31 p31; do
     fail "ssq-relax on the ellipsoid's $case complex: $(cat "$kind.err")"
   ssq-remesh -q ellipsoid.obj "$kind.param.json" -d 8 -o "$kind.quad.obj"
   ssq-quality ellipsoid.obj "$kind.quad.obj" --json >"$kind.quality.json"
-  ssq-remesh -q ellipsoid.obj "$kind.param.json" -d 8 --fair 0 -o "$kind.unfaired.obj"
+  ssq-remesh -q ellipsoid.obj "$kind.param.json" -d 8 --fair 0 --offset 0 -o "$kind.unfaired.obj"
   ssq-quality ellipsoid.obj "$kind.unfaired.obj" --json >"$kind.unfaired.json"
   python3 - "$kind" "$column" <<'PY' || fail "ellipsoid $case: quality targets missed"
 import json, sys

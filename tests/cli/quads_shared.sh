@@ -107,12 +107,12 @@ for name in spot bob fandisk; do
   jq -e '(0.6 * .input.vertices) as $target | (.quad.quads - $target | fabs) <= 0.15 * $target' \
     "$name.work/quality.json" >/dev/null || fail "$name: $(jq .quad.quads "$name.work/quality.json") quads off target"
   echo "$name driver: $(jq -c '[.quad.quads, .angles.sigma, .distance.hausdorff_relative]' "$name.work/quality.json")"
-  # Its result is faired: lower angle sigma than the same remesh unfaired, no further from the
-  # input than fairing's own samples allow (input vertices, edge midpoints and triangle centroids;
+  # Its result is faired and offset: lower angle sigma than the same remesh unfaired and on the
+  # surface, no further from the input than fairing's own samples allow (input vertices, edge midpoints and triangle centroids;
   # ssq-quality's denser sampling finds up to 3.1 % more, along fandisk's creases; without the
   # edge midpoints 9 %).
   ssq-remesh -q "$mesh" "$name.work/param.json" --target-faces "$(jq .target_faces "$name.work/pipeline.json")" \
-    --fair 0 -o unfaired.obj
+    --fair 0 --offset 0 -o unfaired.obj
   ssq-quality "$mesh" unfaired.obj --json >unfaired.json
   jq -e -s '.[0].angles.sigma < .[1].angles.sigma and
             .[0].distance.hausdorff_relative <= 1.05 * .[1].distance.hausdorff_relative + 1e-6' \
@@ -121,7 +121,7 @@ for name in spot bob fandisk; do
   # Fitting brings the quads no further from the input than the raw samples; on spot it reaches
   # the horn tips, a quad wide, that the raw samples cut off (6.4 % of the diagonal away).
   ssq-remesh -q "$mesh" "$name.work/param.json" --target-faces "$(jq .target_faces "$name.work/pipeline.json")" \
-    --fit 0 --fair 0 -o raw.obj
+    --fit 0 --fair 0 --offset 0 -o raw.obj
   ssq-quality "$mesh" raw.obj --json >raw.json
   gain=1.03
   [ "$name" = spot ] && gain=0.5

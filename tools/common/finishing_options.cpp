@@ -17,6 +17,12 @@ void add_finishing_options(CLI::App& app, remesh::FinishingOptions& options) {
                  "the quads no further from the input (0: off) [default: 40 up to 5000 quads, then 200000/quads, "
                  "at least 10]")
       ->check(CLI::Range(0, 1000));
+  app.add_option("--offset", options.offset_sweeps,
+                 "Sweeps of least-squares offset after fairing: vertices moved along their normals, off the input, "
+                 "splitting the quads' sagitta between their corners and middles; undone unless the two-sided "
+                 "distance drops (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   app.add_option("--threads", options.threads,
                  "Threads for smoothing, fitting and fairing (0: all cores); the result is the same for any count")
       ->capture_default_str()

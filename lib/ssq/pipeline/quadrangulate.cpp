@@ -282,11 +282,12 @@ CandidateRun evaluate_candidate(const Runner& run, const CandidateContext& conte
     attempt.bijective = relaxed["distortion"]["flipped_triangles"].get<long>() == 0 &&
                         relaxed["merged_edges"].get<long>() == 0 && relaxed["chart_defects"].get<long>() == 0;
     // Fitted (it changes the distance to the input the choice looks at) but
-    // unfaired: fairing keeps validity and that distance, so the choice is
-    // the same without it, and only the chosen mesh is faired.
+    // unfaired and on the surface: fairing keeps validity and that distance,
+    // and the offset lowers it alike, so the choice is the same without them,
+    // and only the chosen mesh is faired and offset.
     const StageRun remesh = step("remesh (candidate " + std::to_string(r + 1) + ")", "ssq-remesh",
                                  {surface, attempt.param, "--target-faces", std::to_string(context.target_faces), "--fair",
-                                  "0", "--threads", std::to_string(context.threads), "-o", attempt.quads});
+                                  "0", "--offset", "0", "--threads", std::to_string(context.threads), "-o", attempt.quads});
     // A parameterization that cannot be sampled (a patch relaxed away to no
     // triangle of its own, or with a slit to a node of valence 1): this candidate only.
     if (remesh.status == kExitDataError) return out;
@@ -694,7 +695,7 @@ Result quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, c
   report.choice = best->candidate;
   report.grid_density = best->grid_density;
   const std::string quads = run.file("quads" + fs::path(options.output).extension().string());
-  // The candidate's quads are already repaired and fitted: only fairing is left.
+  // The candidate's quads are already repaired and fitted: fairing and the offset are left.
   run.stage("fair the choice", "ssq-fair",
             {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
              quads});

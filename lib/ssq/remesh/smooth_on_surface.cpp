@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ssq/quality/quad_quality.h"
+#include "ssq/remesh/offset_fit.h"
 #include "ssq/quality/surface_projector.h"
 #include "ssq/util/log.h"
 #include "ssq/util/parallel.h"
@@ -919,6 +920,12 @@ void finish_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, c
     std::snprintf(line, sizeof line,
                   "fairing: corner angles %.2f -> %.2f degrees from 90 (root mean square), %ld vertex moves in %d sweeps",
                   f.angle_rms_before, f.angle_rms_after, f.moves, f.sweeps);
+    log::info(line);
+  }
+  if (options.offset_sweeps > 0) {
+    const OffsetResult o = offset_fit(surface, quads, options.offset_sweeps, threads);
+    std::snprintf(line, sizeof line, "least-squares offset: two-sided distance %g -> %g, rms %g -> %g%s", o.hausdorff_before,
+                  o.hausdorff_after, o.rms_before, o.rms_after, o.kept ? "" : " (undone)");
     log::info(line);
   }
 }

@@ -121,14 +121,16 @@ int default_fairing_sweeps(long quads);
 // \pre as smooth_on_surface. Deterministic, whatever `threads`.
 FairingResult fair_on_surface(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads = 1);
 
-// The three in order — repair, fitting, fairing — as ssq-remesh runs them on
-// its grid and ssq-fair on any quad mesh, each step's outcome a line on
-// stderr. A sweep count of 0 skips its step.
+// The three in order — repair, fitting, fairing — and then the least-squares
+// offset off the surface, as ssq-remesh runs them on its grid and ssq-fair on
+// any quad mesh, each step's outcome a line on stderr. A sweep count of 0
+// skips its step.
 struct FinishingOptions {
   int smooth_sweeps = 30;
   int fit_sweeps = 10;
   std::optional<int> fair_sweeps;  // default_fairing_sweeps(quads) when unset
   int threads = 0;                 // 0: all cores
+  int offset_sweeps = 3;           // least-squares offset (offset_fit.h), after fairing
 };
 
 // \pre as smooth_on_surface. Deterministic, whatever `threads`.

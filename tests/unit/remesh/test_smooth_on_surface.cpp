@@ -7,6 +7,7 @@
 #include "ssq/mesh/generate.h"
 #include "ssq/quality/quad_quality.h"
 #include "ssq/quality/surface_projector.h"
+#include "ssq/remesh/offset_fit.h"
 #include "ssq/remesh/smooth_on_surface.h"
 
 using namespace ssq;
@@ -460,7 +461,7 @@ TEST_CASE("fitting and fairing move a large grid the same way on any thread coun
   CHECK(parallel.V == serial.V);
 }
 
-TEST_CASE("finishing runs repair, fitting and fairing in that order, a step skipped at 0 sweeps", "[remesh]") {
+TEST_CASE("finishing runs repair, fitting, fairing and the offset in that order, a step skipped at 0 sweeps", "[remesh]") {
   const mesh::TriMesh sphere = mesh::make_icosphere(4);
   mesh::PolygonSoup folded = test::quad_cube(8, 1.0);
   const int v = folded.faces[27][0], w = folded.faces[27][1];
@@ -471,6 +472,7 @@ TEST_CASE("finishing runs repair, fitting and fairing in that order, a step skip
   remesh::smooth_on_surface(sphere, by_steps, 30, 2);
   remesh::fit_to_surface(sphere, by_steps, 10, 2);
   remesh::fair_on_surface(sphere, by_steps, remesh::default_fairing_sweeps(static_cast<long>(by_steps.faces.size())), 2);
+  CHECK(remesh::offset_fit(sphere, by_steps, 3, 2).kept);
   mesh::PolygonSoup finished = folded;
   remesh::finish_on_surface(sphere, finished, remesh::FinishingOptions{30, 10, std::nullopt, 2});
   CHECK(finished.V == by_steps.V);
@@ -478,12 +480,12 @@ TEST_CASE("finishing runs repair, fitting and fairing in that order, a step skip
   CHECK(inverted_on_sphere(finished) == 0);
 
   mesh::PolygonSoup repaired_only = folded, repaired = folded;
-  remesh::finish_on_surface(sphere, repaired_only, remesh::FinishingOptions{30, 0, 0, 1});
+  remesh::finish_on_surface(sphere, repaired_only, remesh::FinishingOptions{30, 0, 0, 1, 0});
   remesh::smooth_on_surface(sphere, repaired, 30, 1);
   CHECK(repaired_only.V == repaired.V);
   CHECK(repaired_only.V != finished.V);  // fitting and fairing did move it further
 
   mesh::PolygonSoup untouched = folded;
-  remesh::finish_on_surface(sphere, untouched, remesh::FinishingOptions{0, 0, 0, 1});
+  remesh::finish_on_surface(sphere, untouched, remesh::FinishingOptions{0, 0, 0, 1, 0});
   CHECK(untouched.V == folded.V);
 }
