@@ -5,6 +5,7 @@
 #include <set>
 #include <vector>
 
+#include "ssq/laplacian/mass.h"
 #include "ssq/quality/quad_quality.h"
 #include "ssq/quality/surface_projector.h"
 #include "ssq/quality/triangle_bvh.h"
@@ -96,7 +97,7 @@ std::vector<double> local_distance(const mesh::TriMesh& surface, const quality::
 
 // One Jacobi sweep of the Gauss-Newton steps along the vertex normals.
 void offset_sweep(const mesh::TriMesh& surface, const quality::SurfaceProjector& projector, mesh::PolygonSoup& quads,
-                  const std::vector<double>& input_area, int threads) {
+                  const Eigen::VectorXd& input_area, int threads) {
   const long nv = quads.V.rows();
   const quality::Triangulation split = quality::split_faces(quads);
   const quality::TriangleBvh bvh(quads.V, split.triangles);
@@ -163,12 +164,7 @@ OffsetResult offset_fit(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, 
   std::vector<std::vector<int>> incident(quads.V.rows());
   for (int f = 0; f < static_cast<int>(quads.faces.size()); ++f)
     for (int v : quads.faces[f]) incident[v].push_back(f);
-  std::vector<double> input_area(surface.num_vertices(), 0.0);  // a third of each incident triangle's
-  for (int f = 0; f < surface.num_faces(); ++f) {
-    const Eigen::Vector3d a = surface.position(surface.F()(f, 0)), b = surface.position(surface.F()(f, 1)),
-                          c = surface.position(surface.F()(f, 2));
-    for (int k = 0; k < 3; ++k) input_area[surface.F()(f, k)] += 0.5 * (b - a).cross(c - a).norm() / 3;
-  }
+  const Eigen::VectorXd input_area = laplacian::mass_matrix(surface, laplacian::MassKind::Barycentric).diagonal();
   const mesh::Vertices original = quads.V;
   const std::vector<double> local_before = local_distance(surface, projector, quads, incident, threads);
   for (int sweep = 0; sweep < sweeps; ++sweep) offset_sweep(surface, projector, quads, input_area, threads);
