@@ -8,19 +8,90 @@ namespace {
 
 constexpr int kLeafSize = 4;
 
-ClosestPoint on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  double t = length2 > 0 ? (p - a).dot(ab) / length2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  ClosestPoint result;
-  result.point = a + t * ab;
-  result.barycentric = Eigen::Vector3d(1 - t, t, 0);
-  result.squared_distance = (p - result.point).squaredNorm();
-  return result;
+// A closest point in plain doubles. Queries are written in scalar arithmetic
+// on the coordinates, in the order Eigen's expressions evaluate (the same
+// bits): they are the innermost loop of every distance, projection and
+// fairing move, and the sanitized build, which does not inline Eigen's small
+// expressions, ran them four times slower as Eigen code. Only the winner of a
+// query becomes a ClosestPoint.
+struct Nearest {
+  double point[3], weight[3];  // weights of the corners (a, b, c)
+  double squared_distance;
+};
+
+inline double dot(const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; }
+
+// q with corner weights (u, v, w), at its distance from p.
+inline Nearest at(const double* p, const double* q, double u, double v, double w) {
+  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+  return {{q[0], q[1], q[2]}, {u, v, w}, dot(d, d)};
 }
 
-double squared_distance_to_box(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+// The point of segment ab nearest p, weights (1 − t, t, 0).
+Nearest nearest_on_segment(const double* p, const double* a, const double* b) {
+  const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+  const double length2 = dot(ab, ab);
+  const double t = std::clamp(length2 > 0 ? dot(ap, ab) / length2 : 0.0, 0.0, 1.0);
+  const double q[3] = {a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]};
+  return at(p, q, 1 - t, t, 0);
+}
+
+// Ericson's Voronoi-region tests.
+Nearest nearest_on_triangle(const double* p, const double* a, const double* b, const double* c) {
+  const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ac[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return at(p, a, 1, 0, 0);
+  const double bp[3] = {p[0] - b[0], p[1] - b[1], p[2] - b[2]};
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return at(p, b, 0, 1, 0);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    const double q[3] = {a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]};
+    return at(p, q, 1 - v, v, 0);
+  }
+  const double cp[3] = {p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return at(p, c, 0, 0, 1);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    const double q[3] = {a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]};
+    return at(p, q, 1 - w, 0, w);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    const double q[3] = {b[0] + w * (c[0] - b[0]), b[1] + w * (c[1] - b[1]), b[2] + w * (c[2] - b[2])};
+    return at(p, q, 0, 1 - w, w);
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) {  // collinear corners: the nearest of the three edges
+    Nearest best = nearest_on_segment(p, a, b);
+    Nearest bc = nearest_on_segment(p, b, c), ca = nearest_on_segment(p, c, a);
+    bc = {{bc.point[0], bc.point[1], bc.point[2]}, {0, bc.weight[0], bc.weight[1]}, bc.squared_distance};
+    ca = {{ca.point[0], ca.point[1], ca.point[2]}, {ca.weight[1], 0, ca.weight[0]}, ca.squared_distance};
+    if (bc.squared_distance < best.squared_distance) best = bc;
+    if (ca.squared_distance < best.squared_distance) best = ca;
+    return best;
+  }
+  const double v = vb / sum, w = vc / sum;
+  const double q[3] = {a[0] + v * ab[0] + w * ac[0], a[1] + v * ab[1] + w * ac[1], a[2] + v * ab[2] + w * ac[2]};
+  return at(p, q, 1 - v - w, v, w);
+}
+
+ClosestPoint closest_point_of(const Nearest& n, int triangle) {
+  ClosestPoint c;
+  c.point = Eigen::Vector3d(n.point[0], n.point[1], n.point[2]);
+  c.barycentric = Eigen::Vector3d(n.weight[0], n.weight[1], n.weight[2]);
+  c.triangle = triangle;
+  c.squared_distance = n.squared_distance;
+  return c;
+}
+
+inline double squared_distance_to_box(const double* p, const Eigen::Vector3d& low, const Eigen::Vector3d& high) {
+  const double *lo = low.data(), *hi = high.data();
   double d2 = 0;
   for (int c = 0; c < 3; ++c) {
     const double below = lo[c] - p[c], above = p[c] - hi[c];
@@ -34,49 +105,7 @@ double squared_distance_to_box(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 
 ClosestPoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                        const Eigen::Vector3d& c) {
-  ClosestPoint r;
-  auto finish = [&](const Eigen::Vector3d& q, double wa, double wb, double wc) {
-    r.point = q;
-    r.barycentric = Eigen::Vector3d(wa, wb, wc);
-    r.squared_distance = (p - q).squaredNorm();
-    return r;
-  };
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return finish(a, 1, 0, 0);
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return finish(b, 0, 1, 0);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return finish(a + v * ab, 1 - v, v, 0);
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return finish(c, 0, 0, 1);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return finish(a + w * ac, 1 - w, 0, w);
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return finish(b + w * (c - b), 0, 1 - w, w);
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0)) {  // collinear corners: the nearest of the three edges
-    ClosestPoint best = on_segment(p, a, b);
-    ClosestPoint bc = on_segment(p, b, c), ca = on_segment(p, c, a);
-    bc.barycentric = Eigen::Vector3d(0, bc.barycentric[0], bc.barycentric[1]);
-    ca.barycentric = Eigen::Vector3d(ca.barycentric[1], 0, ca.barycentric[0]);
-    if (bc.squared_distance < best.squared_distance) best = bc;
-    if (ca.squared_distance < best.squared_distance) best = ca;
-    return best;
-  }
-  const double v = vb / sum, w = vc / sum;
-  return finish(a + v * ab + w * ac, 1 - v - w, v, w);
+  return closest_point_of(nearest_on_triangle(p.data(), a.data(), b.data(), c.data()), -1);
 }
 
 TriangleBvh::TriangleBvh(const mesh::Vertices& positions, const std::vector<Triangle>& triangles) {
@@ -152,8 +181,10 @@ void TriangleBvh::build(int node, int begin, int end, std::vector<Eigen::Vector3
   build(left + 1, middle, end, centroids);
 }
 
-ClosestPoint TriangleBvh::closest_point(const Eigen::Vector3d& p) const {
-  ClosestPoint best;
+ClosestPoint TriangleBvh::closest_point(const Eigen::Vector3d& point) const {
+  const double* p = point.data();
+  Nearest best{{0, 0, 0}, {0, 0, 0}, std::numeric_limits<double>::infinity()};
+  int best_slot = -1;
   struct Entry {
     int node;
     double squared_distance;
@@ -169,10 +200,10 @@ ClosestPoint TriangleBvh::closest_point(const Eigen::Vector3d& p) const {
       for (int i = node.first; i < node.first + node.count; ++i) {
         // Only a strictly nearer triangle replaces the best, so this skips no possible winner.
         if (squared_distance_to_box(p, box_lo_[i], box_hi_[i]) >= best.squared_distance) continue;
-        ClosestPoint candidate = closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
+        const Nearest candidate = nearest_on_triangle(p, a_[i].data(), b_[i].data(), c_[i].data());
         if (candidate.squared_distance < best.squared_distance) {
-          candidate.triangle = order_[i];
           best = candidate;
+          best_slot = i;
         }
       }
       continue;
@@ -189,7 +220,8 @@ ClosestPoint TriangleBvh::closest_point(const Eigen::Vector3d& p) const {
       stack[top++] = {right, dr};
     }
   }
-  return best;
+  if (best_slot < 0) return ClosestPoint();
+  return closest_point_of(best, order_[best_slot]);
 }
 
 }  // namespace ssq::quality
