@@ -72,6 +72,19 @@ OneSidedDistance summarise(const std::vector<double>& vertex_d2, const std::vect
   return d;
 }
 
+// Corner k of a quad: its angle in degrees and its scaled Jacobian against
+// the unit normal given (e₁ to the next corner, e₂ to the previous).
+struct Corner {
+  double angle, jacobian;
+};
+Corner quad_corner(const mesh::Vertices& Q, const std::vector<int>& face, int k, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d p = row(Q, face[k]);
+  const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
+  const Eigen::Vector3d cross = e1.cross(e2);
+  const double lengths = e1.norm() * e2.norm();
+  return {std::atan2(cross.norm(), e1.dot(e2)) * kDegrees, lengths > 0 ? cross.dot(normal) / lengths : 0.0};
+}
+
 double efficiency(double error, int vertices) {
   if (!(error > 0) || vertices <= 1) return std::nan("");
   return -std::log(error) / std::log(static_cast<double>(vertices));
@@ -212,16 +225,11 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
     const auto& face = quad.faces[f];
     bool defective = face_flipped[f];  // any face may be flipped; only quads have corners measured
     for (int k = 0; k < 4 && face.size() == 4; ++k) {
-      const Eigen::Vector3d p = row(Q, face[k]);
-      const Eigen::Vector3d e1 = row(Q, face[(k + 1) % 4]) - p, e2 = row(Q, face[(k + 3) % 4]) - p;
-      const Eigen::Vector3d cross = e1.cross(e2);
-      const double angle = std::atan2(cross.norm(), e1.dot(e2)) * kDegrees;
-      angles.add(angle);
-      ++r.angle_histogram[std::min(kAngleBins - 1, static_cast<int>(angle / 5.0))];
-      const double lengths = e1.norm() * e2.norm();
-      const double jacobian = lengths > 0 ? cross.dot(input_surface.normal_at(vertex_on_input[face[k]])) / lengths : 0.0;
-      jacobians.add(jacobian);
-      if (jacobian <= 0) {
+      const Corner corner = quad_corner(Q, face, k, input_surface.normal_at(vertex_on_input[face[k]]));
+      angles.add(corner.angle);
+      ++r.angle_histogram[std::min(kAngleBins - 1, static_cast<int>(corner.angle / 5.0))];
+      jacobians.add(corner.jacobian);
+      if (corner.jacobian <= 0) {
         ++r.inverted_corners;
         defective = true;
       }
@@ -301,6 +309,29 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   c.non_degenerate = r.degenerate_quads == 0;
   progress.done();
   return r;
+}
+
+std::vector<int> defective_faces(const SurfaceProjector& input, const mesh::PolygonSoup& quad, int threads) {
+  threads = util::thread_count(threads, 8);
+  const mesh::Vertices& Q = quad.V;
+  std::vector<char> used(Q.rows(), 0);
+  for (const auto& face : quad.faces)
+    for (int v : face) used[v] = 1;
+  std::vector<Eigen::Vector3d> normal(Q.rows(), Eigen::Vector3d::Zero());
+  util::parallel_for(Q.rows(), threads, [&](long v) {
+    if (used[v]) normal[v] = input.normal_at(input.closest_point(row(Q, static_cast<int>(v))));
+  }, kQueryChunk);
+  std::vector<char> defective(quad.faces.size(), 0);
+  util::parallel_for(static_cast<long>(quad.faces.size()), threads, [&](long f) {
+    const auto& face = quad.faces[f];
+    bool bad = input.opposes(Q, face);
+    for (int k = 0; k < 4 && face.size() == 4; ++k) bad = bad || quad_corner(Q, face, k, normal[face[k]]).jacobian <= 0;
+    defective[f] = bad || (face.size() == 4 && side_ratio(Q, face) < kDegenerateSideRatio);
+  }, kQueryChunk);
+  std::vector<int> out;
+  for (std::size_t f = 0; f < defective.size(); ++f)
+    if (defective[f]) out.push_back(static_cast<int>(f));
+  return out;
 }
 
 }  // namespace ssq::quality

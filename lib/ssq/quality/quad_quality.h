@@ -10,6 +10,7 @@
 #include "ssq/mesh/polygon_soup.h"
 #include "ssq/mesh/tri_mesh.h"
 #include "ssq/quality/polygon_topology.h"
+#include "ssq/quality/surface_projector.h"
 #include "ssq/util/errors.h"
 
 namespace ssq::quality {
@@ -133,6 +134,12 @@ double side_ratio(const mesh::Vertices& V, const std::vector<int>& face);
 // \pre check_polygon_soup(quad) passes; input has at least one face.
 QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSoup& quad,
                               const QualityOptions& options = {});
+
+// QualityReport::defective_faces alone, without the distances: the faces
+// that are flipped, have an inverted corner or are degenerate, judged
+// against `input` (the input's projector, which a caller moving quads
+// keeps). threads as in QualityOptions.
+std::vector<int> defective_faces(const SurfaceProjector& input, const mesh::PolygonSoup& quad, int threads = 0);
 
 // What --require-valid throws: exit status 1, like a failed test.
 class InvalidQuadMeshError : public Error {

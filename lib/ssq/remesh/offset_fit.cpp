@@ -26,11 +26,9 @@ struct Measure {
   std::set<int> defective;
 };
 
-// With the samples ssq-quality takes, or (for the defects alone, which do not
-// depend on them) one per quad.
-Measure measure(const mesh::TriMesh& surface, const mesh::PolygonSoup& quads, int threads, bool distances) {
+// With the samples ssq-quality takes.
+Measure measure(const mesh::TriMesh& surface, const mesh::PolygonSoup& quads, int threads) {
   quality::QualityOptions options;
-  options.samples = distances ? 0 : static_cast<long>(quads.faces.size());
   options.threads = threads;
   const quality::QualityReport report = quality::measure_quality(surface, quads, options);
   return {report.hausdorff, report.rms, {report.defective_faces.begin(), report.defective_faces.end()}};
@@ -157,7 +155,7 @@ void offset_sweep(const mesh::TriMesh& surface, const quality::SurfaceProjector&
 OffsetResult offset_fit(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, int sweeps, int threads) {
   OffsetResult result;
   if (sweeps <= 0 || quads.faces.empty()) return result;
-  const Measure before = measure(surface, quads, threads, true);
+  const Measure before = measure(surface, quads, threads);
   result.hausdorff_before = result.hausdorff_after = before.hausdorff;
   result.rms_before = result.rms_after = before.rms;
   const quality::SurfaceProjector projector(surface);
@@ -176,14 +174,14 @@ OffsetResult offset_fit(const mesh::TriMesh& surface, mesh::PolygonSoup& quads, 
     const std::vector<double> local_after = local_distance(surface, projector, quads, incident, threads);
     for (std::size_t v = 0; v < local_after.size(); ++v)
       if (local_after[v] > local_before[v] && quads.V.row(v) != original.row(v)) back.push_back(static_cast<int>(v));
-    for (int f : measure(surface, quads, threads, false).defective)
+    for (int f : quality::defective_faces(projector, quads, threads))
       if (!before.defective.count(f))
         for (int v : quads.faces[f])
           if (quads.V.row(v) != original.row(v)) back.push_back(v);
     if (back.empty()) break;
     for (int v : back) quads.V.row(v) = original.row(v);
   }
-  const Measure after = measure(surface, quads, threads, true);
+  const Measure after = measure(surface, quads, threads);
   const bool new_defect = std::any_of(after.defective.begin(), after.defective.end(),
                                       [&](int f) { return !before.defective.count(f); });
   if (new_defect || after.hausdorff > before.hausdorff || after.rms >= before.rms) {

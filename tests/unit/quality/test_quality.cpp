@@ -107,7 +107,7 @@ TEST_CASE("a sphere of radius 1.01 against the unit sphere is 0.01 away", "[qual
   CHECK(r.valid());
 }
 
-TEST_CASE("one reversed quad is reported flipped and inverted", "[quality]") {
+TEST_CASE("one reversed quad is reported flipped and inverted, by the report and by defective_faces", "[quality]") {
   auto quad = test::quad_cube(8, 1.0);
   const auto input = mesh::make_icosphere(4);
   std::reverse(quad.faces[17].begin(), quad.faces[17].end());
@@ -115,6 +115,7 @@ TEST_CASE("one reversed quad is reported flipped and inverted", "[quality]") {
   CHECK(r.flipped_faces == 1);
   CHECK(r.inverted_corners == 4);
   CHECK(r.defective_faces == std::vector<int>{17});
+  CHECK(quality::defective_faces(quality::SurfaceProjector(input), quad) == r.defective_faces);
   CHECK(r.jacobian_min < 0);
   CHECK(r.quad.inconsistent_edges == 4);
   CHECK_FALSE(r.checks.flip_free);
@@ -136,6 +137,10 @@ TEST_CASE("a vertex folded over its neighbour: the defective faces are those aro
   CHECK(std::is_sorted(r.defective_faces.begin(), r.defective_faces.end()));
   for (int f : r.defective_faces)
     CHECK(std::find(quad.faces[f].begin(), quad.faces[f].end(), v) != quad.faces[f].end());
+  // The defects alone, as the least-squares offset asks for them, on 1 or 2 threads.
+  const quality::SurfaceProjector projector(input);
+  CHECK(quality::defective_faces(projector, quad, 1) == r.defective_faces);
+  CHECK(quality::defective_faces(projector, quad, 2) == r.defective_faces);
 }
 
 TEST_CASE("a quad with a collapsed side is degenerate, though no corner is inverted", "[quality]") {
@@ -159,6 +164,8 @@ TEST_CASE("a quad with a collapsed side is degenerate, though no corner is inver
   CHECK_FALSE(r.checks.non_degenerate);
   CHECK_FALSE(r.valid());
   REQUIRE(r.defective_faces.size() == 2);
+  CHECK(quality::defective_faces(quality::SurfaceProjector(input), torus) == r.defective_faces);
+  CHECK(quality::defective_faces(quality::SurfaceProjector(input), test::quad_torus(24, 12)).empty());
   for (int f : r.defective_faces) {
     const auto& face = torus.faces[f];
     CHECK(std::find(face.begin(), face.end(), v) != face.end());
