@@ -27,13 +27,18 @@ inline Nearest at(const double* p, const double* q, double u, double v, double w
   return {{q[0], q[1], q[2]}, {u, v, w}, dot(d, d)};
 }
 
-// The point of segment ab nearest p, weights (1 − t, t, 0).
-Nearest nearest_on_segment(const double* p, const double* a, const double* b) {
+// The point nearest p on the side from corner i to corner j of the triangle
+// whose corners are `corner`: weights 1 − t and t there, 0 at the third.
+Nearest nearest_on_side(const double* p, const double* const corner[3], int i, int j) {
+  const double *a = corner[i], *b = corner[j];
   const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
   const double length2 = dot(ab, ab);
   const double t = std::clamp(length2 > 0 ? dot(ap, ab) / length2 : 0.0, 0.0, 1.0);
   const double q[3] = {a[0] + t * ab[0], a[1] + t * ab[1], a[2] + t * ab[2]};
-  return at(p, q, 1 - t, t, 0);
+  Nearest n = at(p, q, 0, 0, 0);
+  n.weight[i] = 1 - t;
+  n.weight[j] = t;
+  return n;
 }
 
 // Ericson's Voronoi-region tests.
@@ -68,10 +73,9 @@ Nearest nearest_on_triangle(const double* p, const double* a, const double* b, c
   }
   const double sum = va + vb + vc;
   if (!(sum > 0)) {  // collinear corners: the nearest of the three edges
-    Nearest best = nearest_on_segment(p, a, b);
-    Nearest bc = nearest_on_segment(p, b, c), ca = nearest_on_segment(p, c, a);
-    bc = {{bc.point[0], bc.point[1], bc.point[2]}, {0, bc.weight[0], bc.weight[1]}, bc.squared_distance};
-    ca = {{ca.point[0], ca.point[1], ca.point[2]}, {ca.weight[1], 0, ca.weight[0]}, ca.squared_distance};
+    const double* const corner[3] = {a, b, c};
+    Nearest best = nearest_on_side(p, corner, 0, 1);
+    const Nearest bc = nearest_on_side(p, corner, 1, 2), ca = nearest_on_side(p, corner, 2, 0);
     if (bc.squared_distance < best.squared_distance) best = bc;
     if (ca.squared_distance < best.squared_distance) best = ca;
     return best;
