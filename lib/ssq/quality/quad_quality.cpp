@@ -1,6 +1,7 @@
 #include "ssq/quality/quad_quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -83,6 +84,34 @@ Corner quad_corner(const mesh::Vertices& Q, const std::vector<int>& face, int k,
   const Eigen::Vector3d cross = e1.cross(e2);
   const double lengths = e1.norm() * e2.norm();
   return {std::atan2(cross.norm(), e1.dot(e2)) * kDegrees, lengths > 0 ? cross.dot(normal) / lengths : 0.0};
+}
+
+// A face's shape against the input's normals at its vertices: the corners
+// and side ratio of a quad (other faces have none measured), and the one rule
+// of what makes a face defective, which the report and defective_faces share:
+// flipped, a corner's scaled Jacobian <= 0, or a side below kDegenerateSideRatio.
+struct FaceShape {
+  std::array<Corner, 4> corners{};
+  int num_corners = 0;
+  int inverted_corners = 0;
+  double side_ratio = 0;  // quads only
+  bool degenerate = false;
+  bool defective = false;
+};
+FaceShape face_shape(const mesh::Vertices& Q, const std::vector<int>& face, bool flipped,
+                     const std::vector<Eigen::Vector3d>& vertex_normal) {
+  FaceShape shape;
+  shape.defective = flipped;
+  if (face.size() != 4) return shape;
+  shape.num_corners = 4;
+  for (int k = 0; k < 4; ++k) {
+    shape.corners[k] = quad_corner(Q, face, k, vertex_normal[face[k]]);
+    shape.inverted_corners += shape.corners[k].jacobian <= 0;
+  }
+  shape.side_ratio = side_ratio(Q, face);
+  shape.degenerate = shape.side_ratio < kDegenerateSideRatio;
+  shape.defective = shape.defective || shape.inverted_corners > 0 || shape.degenerate;
+  return shape;
 }
 
 double efficiency(double error, int vertices) {
@@ -221,28 +250,20 @@ QualityReport measure_quality(const mesh::TriMesh& input, const mesh::PolygonSou
   Moments angles, jacobians;
   r.angle_histogram.assign(kAngleBins, 0);
   r.side_ratio_min = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector3d> vertex_normal(Q.rows(), Eigen::Vector3d::Zero());
+  for (int v : quad_vertices) vertex_normal[v] = input_surface.normal_at(vertex_on_input[v]);
   for (std::size_t f = 0; f < quad.faces.size(); ++f) {
-    const auto& face = quad.faces[f];
-    bool defective = face_flipped[f];  // any face may be flipped; only quads have corners measured
-    for (int k = 0; k < 4 && face.size() == 4; ++k) {
-      const Corner corner = quad_corner(Q, face, k, input_surface.normal_at(vertex_on_input[face[k]]));
+    const FaceShape shape = face_shape(Q, quad.faces[f], face_flipped[f], vertex_normal);
+    for (int k = 0; k < shape.num_corners; ++k) {
+      const Corner& corner = shape.corners[k];
       angles.add(corner.angle);
       ++r.angle_histogram[std::min(kAngleBins - 1, static_cast<int>(corner.angle / 5.0))];
       jacobians.add(corner.jacobian);
-      if (corner.jacobian <= 0) {
-        ++r.inverted_corners;
-        defective = true;
-      }
     }
-    if (face.size() == 4) {
-      const double ratio = side_ratio(Q, face);
-      r.side_ratio_min = std::min(r.side_ratio_min, ratio);
-      if (ratio < kDegenerateSideRatio) {
-        ++r.degenerate_quads;
-        defective = true;
-      }
-    }
-    if (defective) r.defective_faces.push_back(static_cast<int>(f));
+    r.inverted_corners += shape.inverted_corners;
+    if (shape.num_corners > 0) r.side_ratio_min = std::min(r.side_ratio_min, shape.side_ratio);
+    r.degenerate_quads += shape.degenerate;
+    if (shape.defective) r.defective_faces.push_back(static_cast<int>(f));
   }
   r.angle_corners = angles.count;
   r.angle_mean = angles.mean();
@@ -323,10 +344,7 @@ std::vector<int> defective_faces(const SurfaceProjector& input, const mesh::Poly
   }, kQueryChunk);
   std::vector<char> defective(quad.faces.size(), 0);
   util::parallel_for(static_cast<long>(quad.faces.size()), threads, [&](long f) {
-    const auto& face = quad.faces[f];
-    bool bad = input.opposes(Q, face);
-    for (int k = 0; k < 4 && face.size() == 4; ++k) bad = bad || quad_corner(Q, face, k, normal[face[k]]).jacobian <= 0;
-    defective[f] = bad || (face.size() == 4 && side_ratio(Q, face) < kDegenerateSideRatio);
+    defective[f] = face_shape(Q, quad.faces[f], input.opposes(Q, quad.faces[f]), normal).defective;
   }, kQueryChunk);
   std::vector<int> out;
   for (std::size_t f = 0; f < defective.size(); ++f)
