@@ -6,7 +6,8 @@
 # and past --max-band-pairs the band is extrapolated by Weyl's law;
 # among valid candidates the closest to the input is chosen, and a grid
 # wound round a thin torus's tube does not end the search nor, on a genus-8
-# surface, win over farther grids that are not wound.
+# surface, win over farther grids that are not wound; an inside-out input is
+# warned about and its quads keep its orientation.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -28,10 +29,19 @@ done
 # judged by a Newell normal of the positions themselves, which cancelled there.
 awk '/^v / {printf "v %.17g %.17g %.17g\n", 1e-3 * $2 + 1e4, 1e-3 * $3 - 2e4, 1e-3 * $4 + 3e4; next} {print}' \
   ellipsoid.obj >far.obj
-ssq-quadrangulate -q far.obj -o far.quads.obj --target-faces 600 --keep farwork 2>/dev/null || fail "ssq-quadrangulate far away failed"
+ssq-quadrangulate -q far.obj -o far.quads.obj --target-faces 600 --keep farwork 2>far.err || fail "ssq-quadrangulate far away failed"
+! grep -q "point inward" far.err || fail "an outward surface was called inside out: $(grep "point inward" far.err)"
 jq -e '.valid' farwork/quality.json >/dev/null || fail "far away: $(jq -c .failures farwork/quality.json)"
 faces=$(grep -c '^f ' far.quads.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 600) <= 0.15 * 600 else 1)" || fail "far away: $faces faces"
+# Turned inside out: one warning naming the file, and quads that keep the
+# input's orientation (valid against it, so inside out too).
+awk '/^f / {print "f", $2, $4, $3; next} {print}' ellipsoid.obj >inside-out.obj
+ssq-quadrangulate -q inside-out.obj -o inside-out.quads.obj --target-faces 600 --keep inwork 2>inside-out.err ||
+  fail "ssq-quadrangulate on the inside-out ellipsoid failed"
+[ "$(grep -c "inside-out.obj: the faces point inward" inside-out.err)" = 1 ] ||
+  fail "expected one inside-out warning, got: $(cat inside-out.err)"
+jq -e '.valid' inwork/quality.json >/dev/null || fail "inside out: $(jq -c .failures inwork/quality.json)"
 # The ellipsoid is tessellated finer than its quads: nothing is bisected.
 ! grep -q ssq-bisect work600/commands.sh || fail "the ellipsoid was bisected"
 # A torus of slivers (6 segments round the ring, edges 1.0 long where target

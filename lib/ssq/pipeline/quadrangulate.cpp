@@ -18,6 +18,7 @@
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/components.h"
+#include "ssq/mesh/signed_volume.h"
 #include "ssq/mesh/split_long_edges.h"
 #include "ssq/pipeline/process.h"
 #include "ssq/remesh/remesh.h"
@@ -765,6 +766,24 @@ std::vector<int> layout_densities(int preferred, int smaller_layouts) {
   return densities;
 }
 
+namespace {
+
+// The quads keep the input's orientation (ssq-quality checks that they do),
+// so an inside-out input is worth one line before the stages start.
+void warn_if_inside_out(const mesh::TriMesh& mesh, const std::string& source) {
+  const std::vector<double> volumes = mesh::component_signed_volumes(mesh);
+  const auto inward = std::count_if(volumes.begin(), volumes.end(), [](double v) { return v < 0; });
+  if (inward == 0) return;
+  const std::string which = volumes.size() == 1 ? "the faces point"
+                            : std::to_string(inward) + " of the " + std::to_string(volumes.size()) +
+                                  " components' faces point";
+  log::warning(source + ": " + which +
+               " inward (a negative enclosed volume); the quads keep that orientation (reverse the faces' vertex "
+               "order for outward normals)");
+}
+
+}  // namespace
+
 int default_target_faces(int input_vertices) {
   return std::max(kLeastSamplingFaces, static_cast<int>(std::lround(0.6 * input_vertices)));
 }
@@ -775,6 +794,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   mesh::PreparePolicy policy;  // an assembly is remeshed part by part
   policy.allow_components = true;
   const mesh::TriMesh mesh = io::load_mesh(options.input, policy);
+  warn_if_inside_out(mesh, options.input);
   const std::string input = fs::absolute(options.input).string();
   report.target_faces = options.target_faces ? *options.target_faces
                         : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
