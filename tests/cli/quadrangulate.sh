@@ -7,7 +7,8 @@
 # among valid candidates the closest to the input is chosen, and a grid
 # wound round a thin torus's tube does not end the search nor, on a genus-8
 # surface, win over farther grids that are not wound; an inside-out input is
-# warned about and its quads keep its orientation.
+# warned about and its quads keep its orientation; quiet, the stages' stderr
+# is kept in the work folder and passed on only when a stage stops the run.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -42,6 +43,25 @@ ssq-quadrangulate -q inside-out.obj -o inside-out.quads.obj --target-faces 600 -
 [ "$(grep -c "inside-out.obj: the faces point inward" inside-out.err)" = 1 ] ||
   fail "expected one inside-out warning, got: $(cat inside-out.err)"
 jq -e '.valid' inwork/quality.json >/dev/null || fail "inside out: $(jq -c .failures inwork/quality.json)"
+# Quiet, a stage's stderr goes to the work folder (stage-N.err, when not
+# empty); when its failure stops the pipeline it is passed on, before the
+# driver's own error. Here ssq-simplify, the first stage, fails.
+mkdir fake
+for tool in "$(dirname "$(command -v ssq-quadrangulate)")"/ssq-*; do ln -s "$tool" fake/; done
+rm fake/ssq-quadrangulate fake/ssq-simplify
+cp "$(command -v ssq-quadrangulate)" fake/
+printf '#!/bin/sh\necho "ssq-simplify: error: simulated failure" >&2\nexit 70\n' >fake/ssq-simplify
+chmod +x fake/ssq-simplify
+status=0
+fake/ssq-quadrangulate -q ellipsoid.obj -o failed.obj --keep failwork 2>failed.err || status=$?
+[ $status -eq 70 ] || fail "a failed stage (status 70) made the driver exit $status"
+[ "$(head -1 failed.err)" = "ssq-simplify: error: simulated failure" ] ||
+  fail "the failed stage's stderr was not passed on: $(cat failed.err)"
+tail -1 failed.err | grep -q "stage 'simplify to 1000 vertices' failed" || fail "driver: $(tail -1 failed.err)"
+[ -s failwork/stage-1.err ] && [ ! -e failed.obj ] || fail "stage-1.err missing, or an output written"
+# Candidates' warnings stay in the work folder.
+! grep -q '^ssq-\(select\|relax\|remesh\|msc\|dual\): warning' far.err inside-out.err ||
+  fail "a stage's warning reached a quiet driver's stderr"
 # The ellipsoid is tessellated finer than its quads: nothing is bisected.
 ! grep -q ssq-bisect work600/commands.sh || fail "the ellipsoid was bisected"
 # A torus of slivers (6 segments round the ring, edges 1.0 long where target

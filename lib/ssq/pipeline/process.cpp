@@ -18,7 +18,8 @@ extern char** environ;
 
 namespace ssq::pipeline {
 
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& stdout_path) {
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& stdout_path,
+                          const std::string& stderr_path) {
   if (argv.empty()) throw UsageError("run_process: empty command");
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -28,6 +29,8 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   posix_spawn_file_actions_init(&actions);
   if (!stdout_path.empty())
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (!stderr_path.empty())
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const auto start = std::chrono::steady_clock::now();
   pid_t pid;
   int error = 0, signal_slot = -1;

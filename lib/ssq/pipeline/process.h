@@ -13,10 +13,11 @@ struct ProcessResult {
 };
 
 // Runs argv[0] (a path, or a name looked up on PATH) with the given arguments;
-// the child inherits stdin/stderr, and its stdout goes to `stdout_path` when
-// given. Never throws for a non-zero exit status; throws IoError when the
-// program cannot be started.
-ProcessResult run_process(const std::vector<std::string>& argv, const std::string& stdout_path = {});
+// the child inherits stdin, stdout and stderr, except that stdout goes to
+// `stdout_path` and stderr to `stderr_path` when given. Never throws for a
+// non-zero exit status; throws IoError when the program cannot be started.
+ProcessResult run_process(const std::vector<std::string>& argv, const std::string& stdout_path = {},
+                          const std::string& stderr_path = {});
 
 // The folder holding the running executable (so that installed tools find
 // their siblings before anything else on PATH).

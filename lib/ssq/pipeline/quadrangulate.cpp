@@ -97,6 +97,7 @@ struct StageRun {
   std::string script_line;
   std::string tool;
   int status = 0;
+  std::string stderr_path;  // with --quiet: where its stderr went
 };
 
 class Runner {
@@ -117,11 +118,22 @@ class Runner {
     std::vector<std::string> argv = {options_.tools_folder.empty() ? tool : options_.tools_folder + "/" + tool};
     argv.insert(argv.end(), args.begin(), args.end());
     if (options_.quiet) argv.push_back("--quiet");
-    log::info("[" + std::to_string(++started_) + "] " + label);
+    const int number = ++started_;
+    log::info("[" + std::to_string(number) + "] " + label);
     StageRun run;
     run.tool = tool;
     for (const auto& a : argv) run.script_line += (run.script_line.empty() ? "" : " ") + shell_quote(a);
-    const ProcessResult result = run_process(argv);
+    // Quiet, a stage's warnings are the driver's to act on (a candidate's
+    // complex that needs its ownership charts, a relaxation left with folds),
+    // not the user's: they go to a file of the work folder, and are passed on
+    // only if the stage's failure stops the pipeline.
+    if (options_.quiet) run.stderr_path = file("stage-" + std::to_string(number) + ".err");
+    const ProcessResult result = run_process(argv, {}, run.stderr_path);
+    std::error_code ec;
+    if (!run.stderr_path.empty() && fs::file_size(run.stderr_path, ec) == 0 && !ec) {
+      fs::remove(run.stderr_path, ec);
+      run.stderr_path.clear();
+    }
     run.record = {label, argv, result.wall_seconds, result.peak_memory_kb};
     run.status = result.exit_status;
     if (run.status != 0) {
@@ -138,6 +150,7 @@ class Runner {
   }
 
   void require_success(const StageRun& run) const {
+    if (run.status != 0 && !run.stderr_path.empty()) log::relay(io::read_file(run.stderr_path));
     if (run.status != 0)
       throw StageFailed("stage '" + run.record.name + "' failed (" + run.tool + " exited with status " +
                             std::to_string(run.status) + ")" + where(),

@@ -23,6 +23,7 @@ void info(const std::string& message) {
 }
 void warning(const std::string& message) { emit("warning: ", message); }
 void error(const std::string& message) { emit("error: ", message); }
+void relay(const std::string& text) { std::fputs(text.c_str(), stderr); }
 
 Progress::Progress(std::string stage)
     : stage_(std::move(stage)), start_(std::chrono::steady_clock::now()), last_(start_) {}

@@ -14,6 +14,8 @@ bool quiet();
 void info(const std::string& message);     // suppressed by --quiet
 void warning(const std::string& message);  // always shown
 void error(const std::string& message);    // always shown
+// Lines another program printed, passed on as they are (always shown).
+void relay(const std::string& text);
 
 // Progress of a long stage: at most one line per second, only once the stage
 // has run for a second, so short runs stay silent.
