@@ -25,6 +25,9 @@ for target in 600 3000; do
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
+# - is stdout (OBJ): the same bytes as the file, nothing named "-".
+ssq-quadrangulate -q ellipsoid.obj -o - --target-faces 600 >stdout.obj 2>/dev/null || fail "ssq-quadrangulate -o - failed"
+cmp -s stdout.obj quads600.obj && [ ! -e ./- ] || fail "-o - did not write the result to stdout"
 # The same ellipsoid a thousandth the size, 10^7 times its size from the origin (a
 # georeferenced part in metres): still valid and on target. Orientation used to be
 # judged by a Newell normal of the positions themselves, which cancelled there.

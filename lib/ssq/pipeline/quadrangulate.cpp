@@ -91,6 +91,15 @@ std::string to_text(double x) {
   return s.str();
 }
 
+// The extension of the quads' files, lower case: the output's own, .obj for stdout.
+std::string quads_extension(const std::string& output) {
+  if (output == "-") return ".obj";
+  std::string extension = fs::path(output).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
 // One run of a stage: what the report and the script record of it.
 struct StageRun {
   StageRecord record;
@@ -157,10 +166,10 @@ class Runner {
                         run.status);
   }
 
-  // Copies `from` to `to` atomically; the script gets the same cp.
+  // Copies `from` to `to` atomically (- for stdout); the script gets the same cp (or cat).
   void copy(const std::string& from, const std::string& to) {
     io::write_file_atomically(to, io::read_file(from));
-    script_ += "cp " + shell_quote(from) + " " + shell_quote(to) + "\n";
+    script_ += (to == "-" ? "cat " + shell_quote(from) : "cp " + shell_quote(from) + " " + shell_quote(to)) + "\n";
   }
 
   // A comment line in the script, for what the driver does itself.
@@ -460,7 +469,7 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   std::vector<std::size_t> relaxed;
   for (std::size_t r = 0; r < ranking.size() && relaxed.size() < kRelaxationAttempts; ++r)
     if (ranking[r]["relaxed"].get<bool>()) relaxed.push_back(r);
-  const CandidateContext context{surface, input, eigs, fs::path(options.output).extension().string(), target_faces,
+  const CandidateContext context{surface, input, eigs, quads_extension(options.output), target_faces,
                                  options.threads};
   const std::size_t batch = util::thread_count(options.threads);
   std::optional<Attempt>& best = layout.best;
@@ -509,7 +518,7 @@ void deliver(Runner& run, const QuadrangulateOptions& options, const Result& res
              const QuadrangulateReport& report) {
   if (options.require_valid && !report.valid)
     throw StageFailed(result.refusal + report.failures.front() + "); nothing written" + run.where(), 1);
-  run.copy(result.quads, fs::absolute(options.output).string());
+  run.copy(result.quads, options.output == "-" ? options.output : fs::absolute(options.output).string());
   if (!result.param.empty()) run.copy(result.param, run.file("param.json"));
 }
 
@@ -541,7 +550,7 @@ std::vector<std::string> forwarded_options(const QuadrangulateOptions& options) 
 // becomes the result's, and its verdict the report's.
 std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& options, const std::string& input,
                                     const Result& invalid, const io::Json& quality, QuadrangulateReport& report) {
-  const std::string extension = fs::path(options.output).extension().string();
+  const std::string extension = quads_extension(options.output);
   const std::vector<std::string> forwarded = forwarded_options(options);
   long defects = defects_of(quality);
   int target = report.target_faces;
@@ -708,7 +717,7 @@ Result quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, c
                       1);
   report.choice = best->candidate;
   report.grid_density = best->grid_density;
-  const std::string quads = run.file("quads" + fs::path(options.output).extension().string());
+  const std::string quads = run.file("quads" + quads_extension(options.output));
   // The candidate's quads are already repaired and fitted: fairing and the offset are left.
   run.stage("fair the choice", "ssq-fair",
             {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
@@ -731,7 +740,7 @@ Result quadrangulate_components(Runner& run, const QuadrangulateOptions& options
   const std::vector<mesh::Component> components = mesh::split_components(mesh);
   double total_area = 0;
   for (const mesh::Component& c : components) total_area += c.area;
-  const std::string extension = fs::path(options.output).extension().string();
+  const std::string extension = quads_extension(options.output);
   const std::vector<std::string> forwarded = forwarded_options(options);
   std::vector<mesh::PolygonSoup> parts;
   report.components = io::Json::array();
@@ -803,6 +812,11 @@ int default_target_faces(int input_vertices) {
 
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   QuadrangulateReport report;
+  // Refuse now what would fail only when the result is written, minutes later.
+  const std::string extension = quads_extension(options.output);
+  if (extension != ".obj" && extension != ".ply")
+    throw UsageError(options.output + ": the output must be an .obj or .ply file, or - for stdout (OBJ)");
+  io::require_writable_folder(options.output);
   // Refuse a bad input before creating anything.
   mesh::PreparePolicy policy;  // an assembly is remeshed part by part
   policy.allow_components = true;
