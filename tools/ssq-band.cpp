@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-band", "Critical-point counts of the low eigenfunctions (Fig. 4) and the band choice");
   app->add_option("mesh", mesh_path, "Mesh the eigenvectors belong to (usually the coarse one)")->required();
   app->add_option("eigs", eigs_path, "Eigen file of that mesh (ssq-eigs)")->required();
-  app->add_option("-o,--output", output, "Band table, ssq-band JSON; - for stdout")->capture_default_str();
-  app->add_option("--csv", csv_output, "Also write the table as CSV (index,eigenvalue,...,critical_points,...)");
+  cli::output(app->add_option("-o,--output", output, "Band table, ssq-band JSON; - for stdout"))->capture_default_str();
+  cli::output(app->add_option("--csv", csv_output, "Also write the table as CSV (index,eigenvalue,...,critical_points,...)"));
   app->add_option("--fine-vertices", fine_vertices,
                   "Vertex count of the full mesh when MESH is an approximation of it [default: MESH's]")
       ->check(CLI::PositiveNumber);

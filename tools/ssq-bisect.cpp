@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
                            "Splits every edge longer than a length at its midpoint, longest first: the same surface "
                            "in better-shaped triangles");
   app->add_option("mesh", mesh_path, "Input mesh; - for stdin")->capture_default_str();
-  app->add_option("-o,--output", output, "Refined mesh (.obj or .ply); - for stdout (OBJ)")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Refined mesh (.obj or .ply); - for stdout (OBJ)"))->capture_default_str();
   auto* length_option =
       app->add_option("--max-edge", max_edge, "Split edges longer than this (mesh units)")->check(CLI::PositiveNumber);
   app->add_option("--target-faces", target_faces,

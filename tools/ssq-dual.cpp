@@ -19,9 +19,9 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-dual", "Quasi-dual complex of a Morse-Smale complex (§4.3)");
   app->add_option("mesh", mesh_path, "The mesh the complex was made on; - for stdin")->required();
   app->add_option("complex", complex_path, "Primal complex from ssq-msc; - for stdin")->required();
-  app->add_option("-o,--output", output, "Quasi-dual complex (ssq-complex JSON); - for stdout")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Quasi-dual complex (ssq-complex JSON); - for stdout"))->capture_default_str();
   app->add_flag("--stats", stats, "Print counts, valence histogram and threshold on stderr");
-  app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)");
+  cli::output(app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)"));
 
   return cli::run(*app, argc, argv, [&] {
     if (mesh_path == "-" && complex_path == "-") throw UsageError("only one input can be stdin");

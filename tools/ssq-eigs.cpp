@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   app->add_option("--mass", mass_path, "Mass matrix M: solve L e = λ M e (without: L e = λ e)");
   app->add_option("-k,--count", k, "Number of eigenpairs (required with a matrix)")->check(CLI::PositiveNumber);
   app->add_option("--sigma", sigma, "Return the K eigenvalues nearest this value (default: the K smallest)");
-  app->add_option("-o,--output", output, "Eigen file; - for stdout (binary when the name ends in .bin)")
+  cli::output(app->add_option("-o,--output", output, "Eigen file; - for stdout (binary when the name ends in .bin)"))
       ->capture_default_str();
   app->add_flag("--binary", binary, "Write the binary eigen file (JSON header line + float64 block) whatever the name");
   app->add_flag("--table", table, "Write a text table 'index eigenvalue residual' instead of the eigen file");
@@ -256,7 +256,6 @@ int main(int argc, char** argv) {
                             : factorization == "cholesky" ? spectral::Factorization::Cholesky
                             : factorization == "lu"     ? spectral::Factorization::LU
                                                         : spectral::Factorization::Auto;
-    io::require_writable_folder(output);
     spectral::EigsResult result =
         spectral::solve_eigenpairs(stiffness.matrix, mass ? &mass->matrix : nullptr, options);
 

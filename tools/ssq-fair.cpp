@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app->add_option("mesh", mesh_path, "The triangle surface the quads lie on (OBJ, OFF, PLY, STL)")->required();
   app->add_option("quads", quads_path, "Quad mesh (OBJ, OFF, PLY, STL), e.g. from ssq-remesh; - for stdin")
       ->capture_default_str();
-  app->add_option("-o,--output", output, "Quad mesh (OBJ, or PLY by extension or --format); - for stdout")
+  cli::output(app->add_option("-o,--output", output, "Quad mesh (OBJ, or PLY by extension or --format); - for stdout"))
       ->capture_default_str();
   app->add_option("--format", format, "Output format: auto (from the extension), obj, ply")
       ->check(CLI::IsMember({"auto", "obj", "ply"}))

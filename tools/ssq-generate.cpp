@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   app->add_option("shape", shape, "sphere | torus | grid | genus")
       ->required()
       ->check(CLI::IsMember({"sphere", "torus", "grid", "genus"}));
-  app->add_option("-o,--output", output, "Output mesh (.obj or .ply); - for stdout (OBJ)")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Output mesh (.obj or .ply); - for stdout (OBJ)"))->capture_default_str();
   app->add_option("--subdivisions", subdivisions, "sphere: icosahedron subdivisions (10·4^s+2 vertices)")
       ->capture_default_str();
   app->add_option("--radius", radius, "sphere: radius")->capture_default_str();

@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
 
   auto app = cli::make_app("ssq-laplace", "Cotangent Laplacian (stiffness) and lumped mass of a triangle mesh");
   app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY, STL); - for stdin")->capture_default_str();
-  app->add_option("-o,--output", output, "Stiffness matrix, Matrix Market; - for stdout")->capture_default_str();
-  app->add_option("--mass", mass_output, "Also write the lumped mass matrix to this file");
+  cli::output(app->add_option("-o,--output", output, "Stiffness matrix, Matrix Market; - for stdout"))->capture_default_str();
+  cli::output(app->add_option("--mass", mass_output, "Also write the lumped mass matrix to this file"));
   app->add_option("--format", format, "Input format: auto, obj, off, ply, stl")->capture_default_str();
   app->add_option("--weights", weights,
                   "Edge weights: cotan (Eq. 2), intrinsic (Eq. 2 on the intrinsic Delaunay triangulation: never "

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app->add_option("eigs", eigs_path, "Eigen file from ssq-eigs (with --vector); - for stdin");
   app->add_option("--vector", vector, "Column of the eigen file to use, counted from 0");
   app->add_option("--scalar", scalar_path, "Use this per-vertex scalar file instead (one value per line)");
-  app->add_option("-o,--output", output, "Complex (ssq-complex JSON); - for stdout")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Complex (ssq-complex JSON); - for stdout"))->capture_default_str();
   app->add_option("--persistence", persistence,
                   "Fixed noise threshold as a fraction of the range (0.002 = 0.2%) instead of the automatic choice")
       ->check(CLI::NonNegativeNumber);
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
                   "Split extrema of at least this valence (>= 6) in two by anti-cancellation; 0: never")
       ->capture_default_str();
   app->add_flag("--stats", stats, "Print counts, valence histogram and threshold on stderr");
-  app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)");
+  cli::output(app->add_option("--export", export_path, "Also write the arcs as OBJ polylines (.obj) or the mesh coloured by patch (.ply)"));
 
   return cli::run(*app, argc, argv, [&] {
     if (scalar_path.empty() == eigs_path.empty())

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                                           "topology checks, Hausdorff and RMS distance");
   app->add_option("input", input_path, "Original triangle mesh (OBJ, OFF, PLY, STL); - for stdin")->required();
   app->add_option("quad", quad_path, "Remeshed quad (or mixed polygon) mesh; - for stdin")->required();
-  app->add_option("-o,--output", output, "Report; - for stdout")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Report; - for stdout"))->capture_default_str();
   app->add_flag("--json", json, "Write the ssq-quality JSON document instead of the text report");
   app->add_flag("--require-valid", require_valid,
                 "Exit 1 (and write no report) unless the quad mesh is all quads, watertight, manifold, "

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-relax", "Relaxed complex and globally smooth parameterization (§5.1-5.2)");
   app->add_option("mesh", mesh_path, "Closed triangle mesh (OBJ, OFF, PLY, STL); - for stdin")->required();
   app->add_option("complex", complex_path, "Complex from ssq-msc or ssq-dual (ssq-complex JSON)")->required();
-  app->add_option("-o,--output", output, "Parameterization (ssq-param JSON); - for stdout")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Parameterization (ssq-param JSON); - for stdout"))->capture_default_str();
   app->add_option("--max-iterations", options.max_iterations, "Relaxation iterations at most")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -40,7 +40,6 @@ int main(int argc, char** argv) {
     options.relocate = !no_relocation;
     const mesh::TriMesh mesh = io::load_mesh(mesh_path);
     const complex::Complex complex = complex::read_complex(complex_path, mesh);
-    io::require_writable_folder(output);
     log::info(std::to_string(complex.nodes.size()) + " nodes, " + std::to_string(complex.arcs.size()) + " arcs, " +
               std::to_string(complex.patches.size()) + " patches (" + complex::to_string(complex.kind) + ")");
     const param::RelaxResult result = param::relax(mesh, complex, options);

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-remesh", "Quadrilateral mesh from a parameterization: N x N quads per patch (§5.3)");
   app->add_option("mesh", mesh_path, "The triangle mesh the parameterization was made on; - for stdin")->required();
   app->add_option("param", param_path, "Parameterization from ssq-relax (ssq-param JSON)")->required();
-  app->add_option("-o,--output", output, "Quad mesh (OBJ, or PLY by extension or --format); - for stdout")
+  cli::output(app->add_option("-o,--output", output, "Quad mesh (OBJ, or PLY by extension or --format); - for stdout"))
       ->capture_default_str();
   auto* d = app->add_option("-d,--density", density, "Quads per patch side (N)")->check(CLI::Range(1, 4096));
   app->add_option("--target-faces", target_faces, "Derive N = round(sqrt(F / patches)) from a face count")

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-render", "Pictures of a mesh with its eigenfunction, complex, parameterization "
                                          "or wireframe (PNG), and spectrum plots (SVG or PNG)");
   app->add_option("mesh", mesh_path, "Input mesh (OBJ, OFF, PLY, STL; triangles or polygons); - for stdin");
-  app->add_option("-o,--output", output, "Picture: .png, or .svg for --spectrum; - for stdout")->capture_default_str();
+  cli::output(app->add_option("-o,--output", output, "Picture: .png, or .svg for --spectrum; - for stdout"))->capture_default_str();
   app->add_option("--scalar", scalar_path, "Per-vertex field: an ssq-eigs file (with --vector) or one value per line");
   app->add_option("--vector", vector, "Eigenvector index in the --scalar eigen file (0-based)");
   app->add_option("--isolines", isolines, "Draw this many evenly spaced isolines of the scalar field")

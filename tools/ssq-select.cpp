@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
   auto app = cli::make_app("ssq-select", "Rank candidate base complexes by parametric distortion (§5.4)");
   app->add_option("mesh", mesh_path, "Input mesh")->required();
   app->add_option("eigs", eigs_path, "Eigen file of the mesh (the candidates)")->required();
-  app->add_option("-o,--output", output, "Ranking, ssq-select JSON; - for stdout")->capture_default_str();
-  app->add_option("--winner", winner_path, "Write the best complex (ssq-complex JSON) here");
+  cli::output(app->add_option("-o,--output", output, "Ranking, ssq-select JSON; - for stdout"))->capture_default_str();
+  cli::output(app->add_option("--winner", winner_path, "Write the best complex (ssq-complex JSON) here"));
   app->add_option("--vectors", vectors, "Candidate eigenvectors (positions in the eigen file); default all")
       ->delimiter(',');
   app->add_option("--target-patches", target_patches,
@@ -39,8 +39,6 @@ int main(int argc, char** argv) {
   return cli::run(*app, argc, argv, [&] {
     const mesh::TriMesh mesh = io::load_mesh(mesh_path);
     const spectral::EigenFile eigs = spectral::read_eigen_file(eigs_path);
-    io::require_writable_folder(output);
-    if (!winner_path.empty()) io::require_writable_folder(winner_path);
     options.vectors = vectors;
     options.target_patches = target_patches;
     if (!align.empty()) {

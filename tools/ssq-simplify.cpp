@@ -17,10 +17,10 @@ int main(int argc, char** argv) {
   app->add_option("mesh", mesh_path, "Input mesh; - for stdin")->capture_default_str();
   app->add_option("-n,--vertices", options.target_vertices, "Target vertex count")->capture_default_str()
       ->check(CLI::Range(4, 1 << 30));
-  app->add_option("-o,--output", output, "Coarse mesh (.obj or .ply); - for stdout (OBJ)")->capture_default_str();
-  app->add_option("--mass", mass_output,
+  cli::output(app->add_option("-o,--output", output, "Coarse mesh (.obj or .ply); - for stdout (OBJ)"))->capture_default_str();
+  cli::output(app->add_option("--mass", mass_output,
                   "Also write the coarse lumped mass: each coarse vertex carries the Voronoi mass of the fine "
-                  "vertices merged into it");
+                  "vertices merged into it"));
   app->add_option("--max-normal-change", options.max_normal_change_degrees,
                   "Refuse collapses that turn a face normal by more than this (degrees)")
       ->capture_default_str();

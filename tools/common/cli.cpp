@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <vector>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -25,6 +26,8 @@ std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& d
 
 namespace {
 
+std::vector<const CLI::Option*> g_outputs;  // the options output() marked, of the one app a tool runs
+
 // Freed memory stays in the heap for the next allocation instead of going
 // back to the system. ssq-relax factorizes a matrix of the same size every
 // iteration, and UMFPACK's workspace for it (hundreds of MB at 70k vertices)
@@ -40,6 +43,11 @@ void keep_freed_memory() {
 }
 
 }  // namespace
+
+CLI::Option* output(CLI::Option* option) {
+  g_outputs.push_back(option);
+  return option;
+}
 
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   io::install_cleanup_signal_handlers();
@@ -58,6 +66,10 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     return kExitUsage;
   }
   try {
+    for (const CLI::Option* option : g_outputs) {
+      const std::string path = option->count() > 0 ? option->as<std::string>() : option->get_default_str();
+      if (!path.empty()) io::require_writable_folder(path);
+    }
     body();
     return kExitOk;
   } catch (const Error& e) {

@@ -11,6 +11,11 @@ namespace ssq::cli {
 // `description` is the one-line summary --help shows.
 std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& description);
 
+// Marks `option` as naming a file the tool writes, and returns it: after
+// parsing, run() refuses a path whose folder is missing or not writable
+// (status 74) before body() starts, instead of when the result is ready.
+CLI::Option* output(CLI::Option* option);
+
 // Parses argv, then runs body(). Exit status: 0 on success (also for --help and
 // --version), 2 for usage errors, and the status of the ssq::Error thrown
 // (1 failure, 65 bad data, 74 I/O), 70 for anything unexpected. Every error is
