@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::optional<int> target_faces, target_vertices;
 
   auto app = cli::make_app("ssq-quadrangulate", "Triangle mesh to pure-quad mesh: every stage of ssq in order");
-  app->add_option("input", options.input, "Input triangle mesh (closed, manifold; several parts are remeshed one by one)")->required();
+  app->add_option("input", options.input, "Input triangle mesh (closed, manifold; several parts are remeshed one by one); - for stdin")->required();
   app->add_option("-o,--output", options.output, "Output quad mesh (.obj or .ply); - for stdout (OBJ)")->required();
   auto* faces = app->add_option("--target-faces", target_faces, "Wanted number of quads [default: 0.6 × input vertices]")
                     ->check(CLI::PositiveNumber);

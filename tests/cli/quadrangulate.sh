@@ -25,9 +25,11 @@ for target in 600 3000; do
   [ "$stages" -ge 8 ] || fail "pipeline.json lists $stages stages"
   echo "target $target: $faces faces, $stages stages"
 done
-# - is stdout (OBJ): the same bytes as the file, nothing named "-".
+# - is stdout (OBJ) and stdin: the same bytes as from and to files, nothing named "-".
 ssq-quadrangulate -q ellipsoid.obj -o - --target-faces 600 >stdout.obj 2>/dev/null || fail "ssq-quadrangulate -o - failed"
 cmp -s stdout.obj quads600.obj && [ ! -e ./- ] || fail "-o - did not write the result to stdout"
+ssq-quadrangulate -q - -o stdin.obj --target-faces 600 <ellipsoid.obj 2>/dev/null || fail "ssq-quadrangulate - failed"
+cmp -s stdin.obj quads600.obj || fail "the input read from stdin gave other quads"
 # The same ellipsoid a thousandth the size, 10^7 times its size from the origin (a
 # georeferenced part in metres): still valid and on target. Orientation used to be
 # judged by a Newell normal of the positions themselves, which cancelled there.

@@ -822,7 +822,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   policy.allow_components = true;
   const mesh::TriMesh mesh = io::load_mesh(options.input, policy);
   warn_if_inside_out(mesh, options.input);
-  const std::string input = fs::absolute(options.input).string();
+  std::string input = fs::absolute(options.input).string();
   report.target_faces = options.target_faces ? *options.target_faces
                         : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
                                                   : default_target_faces(mesh.num_vertices());
@@ -852,6 +852,12 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   } cleanup{folder, !options.keep_folder.empty()};
 
   Runner run(options, report, folder);
+  if (options.input == "-") {
+    // Every stage reads the input from a file: stdin's mesh, as read, is kept in the work folder.
+    input = run.file("input.obj");
+    io::write_mesh(input, io::to_soup(mesh));
+    run.note("input.obj: the mesh read from stdin, written by ssq-quadrangulate");
+  }
   Result result = mesh.num_components() > 1 ? quadrangulate_components(run, options, mesh, input, report)
                                             : quadrangulate_surface(run, options, mesh, input, report);
   const io::Json quality = measure_result(run, options, input, result.quads, report);
