@@ -16,4 +16,11 @@ namespace ssq::mesh {
 // which on a closed component does not depend on that vertex.
 std::vector<double> component_signed_volumes(const TriMesh& mesh);
 
+// The components turned inside out: a negative enclosed volume, and not inside
+// another component, where a negative volume is right (the shell of a cavity,
+// its faces pointing into the void). Inside: the other components' winding
+// number at one of its vertices (van Oosterom and Strackee's solid angles)
+// is at least 1/2. Sorted.
+std::vector<int> inside_out_components(const TriMesh& mesh);
+
 }  // namespace ssq::mesh

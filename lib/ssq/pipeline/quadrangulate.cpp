@@ -793,11 +793,10 @@ namespace {
 // The quads keep the input's orientation (ssq-quality checks that they do),
 // so an inside-out input is worth one line before the stages start.
 void warn_if_inside_out(const mesh::TriMesh& mesh, const std::string& source) {
-  const std::vector<double> volumes = mesh::component_signed_volumes(mesh);
-  const auto inward = std::count_if(volumes.begin(), volumes.end(), [](double v) { return v < 0; });
-  if (inward == 0) return;
-  const std::string which = volumes.size() == 1 ? "the faces point"
-                            : std::to_string(inward) + " of the " + std::to_string(volumes.size()) +
+  const std::vector<int> inward = mesh::inside_out_components(mesh);
+  if (inward.empty()) return;
+  const std::string which = mesh.num_components() == 1 ? "the faces point"
+                            : std::to_string(inward.size()) + " of the " + std::to_string(mesh.num_components()) +
                                   " components' faces point";
   log::warning(source + ": " + which +
                " inward (a negative enclosed volume); the quads keep that orientation (reverse the faces' vertex "

@@ -39,6 +39,31 @@ TEST_CASE("the signed volume is the enclosed volume, negative for an inside-out 
   CHECK(mesh::component_signed_volumes(mesh::TriMesh(far, torus.F())).at(0) == Approx(v_torus).epsilon(1e-9));
 }
 
+TEST_CASE("a component is inside out when its volume is negative and it bounds no cavity", "[mesh]") {
+  const mesh::TriMesh sphere = mesh::make_icosphere(2);
+  CHECK(mesh::inside_out_components(sphere).empty());
+  CHECK(mesh::inside_out_components(reversed(sphere)) == std::vector<int>{0});
+
+  mesh::PreparePolicy policy;
+  policy.allow_components = true;
+  // A hollow ball: the inner shell's faces point into the void, its volume is negative, and that is right.
+  const mesh::PolygonSoup outer = io::to_soup(sphere);
+  const mesh::PolygonSoup cavity = io::to_soup(reversed(mesh::make_icosphere(2, 0.5)));
+  const mesh::TriMesh hollow = mesh::prepare_mesh(mesh::concatenate({outer, cavity}), "hollow", policy);
+  CHECK(mesh::component_signed_volumes(hollow)[1] < 0);
+  CHECK(mesh::inside_out_components(hollow).empty());
+  // The same ball turned inside out: its outer shell is found (negative, inside nothing); the
+  // inner one, outward now, is not judged: a positive shell may be a part within another's cavity.
+  const mesh::TriMesh everted = mesh::prepare_mesh(
+      mesh::concatenate({io::to_soup(reversed(sphere)), io::to_soup(mesh::make_icosphere(2, 0.5))}), "everted", policy);
+  CHECK(mesh::inside_out_components(everted) == std::vector<int>{0});
+  // Beside an outward ball, an inside-out one is found.
+  mesh::PolygonSoup beside = io::to_soup(reversed(mesh::make_icosphere(2, 0.5)));
+  beside.V.col(0).array() += 3.0;
+  const mesh::TriMesh pair = mesh::prepare_mesh(mesh::concatenate({outer, beside}), "pair", policy);
+  CHECK(mesh::inside_out_components(pair) == std::vector<int>{1});
+}
+
 TEST_CASE("each component of an assembly has its own signed volume", "[mesh]") {
   mesh::PolygonSoup outward = io::to_soup(mesh::make_icosphere(2));
   mesh::PolygonSoup inward = io::to_soup(reversed(mesh::make_icosphere(2, 0.5)));
