@@ -41,10 +41,12 @@ jq -e '.valid' farwork/quality.json >/dev/null || fail "far away: $(jq -c .failu
 faces=$(grep -c '^f ' far.quads.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 600) <= 0.15 * 600 else 1)" || fail "far away: $faces faces"
 # Turned inside out: one warning naming the file, and quads that keep the
-# input's orientation (valid against it, so inside out too).
+# input's orientation (valid against it, so inside out too). The output goes
+# into the work folder, which the run itself creates.
 awk '/^f / {print "f", $2, $4, $3; next} {print}' ellipsoid.obj >inside-out.obj
-ssq-quadrangulate -q inside-out.obj -o inside-out.quads.obj --target-faces 600 --keep inwork 2>inside-out.err ||
-  fail "ssq-quadrangulate on the inside-out ellipsoid failed"
+ssq-quadrangulate -q inside-out.obj -o inwork/inside-out.quads.obj --target-faces 600 --keep inwork 2>inside-out.err ||
+  fail "ssq-quadrangulate on the inside-out ellipsoid failed: $(tail -1 inside-out.err)"
+[ -s inwork/inside-out.quads.obj ] || fail "no output in the work folder"
 [ "$(grep -c "inside-out.obj: the faces point inward" inside-out.err)" = 1 ] ||
   fail "expected one inside-out warning, got: $(cat inside-out.err)"
 jq -e '.valid' inwork/quality.json >/dev/null || fail "inside out: $(jq -c .failures inwork/quality.json)"

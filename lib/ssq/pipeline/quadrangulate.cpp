@@ -815,7 +815,6 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   const std::string extension = quads_extension(options.output);
   if (extension != ".obj" && extension != ".ply")
     throw UsageError(options.output + ": the output must be an .obj or .ply file, or - for stdout (OBJ)");
-  io::require_writable_folder(options.output);
   // Refuse a bad input before creating anything.
   mesh::PreparePolicy policy;  // an assembly is remeshed part by part
   policy.allow_components = true;
@@ -849,6 +848,8 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
       }
     }
   } cleanup{folder, !options.keep_folder.empty()};
+  // Once the work folder exists: the output may be written into it (as a nested run's is).
+  io::require_writable_folder(options.output);
 
   Runner run(options, report, folder);
   if (options.input == "-") {
