@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app->add_option("--smaller-layouts", options.smaller_layouts,
                   "Layouts of smaller patches (d × 0.62 each) tried when no candidate is valid, within 2 % Hausdorff "
-                  "distance and on target (0: never)")
+                  "distance and on target, then one between two when the best misses only the target (0: never)")
       ->check(CLI::Range(0, 4))
       ->capture_default_str();
   app->add_option("--larger-targets", options.larger_targets,

@@ -20,6 +20,8 @@ candidates, what the driver's ranking promises (ssq-quadrangulate(1)):
    layout that ranks the same so far, from a bijective parameterization if
    the choice's is, has quads of a smaller angle sigma than the choice had
    before its final fairing.
+A choice from a layout between two (step 6) that was judged on its finished
+quads (quality.finished.json in its folder) is ranked by those.
 """
 import glob
 import json
@@ -41,7 +43,8 @@ def rank(candidate):
 def main(folder):
     pipeline = json.load(open(os.path.join(folder, "pipeline.json")))
     target = pipeline["target_faces"]
-    faired = next(s for s in pipeline["stages"] if s["name"] == "fair the choice")["command"][2]
+    # The last one: a layout between two finishes its choice before it is judged.
+    faired = [s for s in pipeline["stages"] if s["name"] == "fair the choice"][-1]["command"][2]
     number = os.path.basename(faired).split(".")[1]
     chosen = os.path.realpath(os.path.join(os.path.dirname(faired), "param.%s.json" % number))
     candidates = []
@@ -64,17 +67,25 @@ def main(folder):
     choice = next((c for c in candidates if c["chosen"]), None)
     if choice is None:
         sys.exit(f"the faired quads {faired} are none of the remeshed candidates'")
+    judged = dict(choice)
+    finished_file = os.path.join(choice["layout"], "quality.finished.json")
+    if os.path.exists(finished_file):
+        f = json.load(open(finished_file))
+        if not (f["valid"] and f["distance"]["hausdorff_relative"] <= 0.02):
+            sys.exit(f"{finished_file}: the choice's finished quads are not valid within 2 %")
+        judged.update(hausdorff=f["distance"]["hausdorff_relative"], remoteness=remoteness(f),
+                      on_target=abs(f["quad"]["quads"] - target) <= 0.15 * target)
     for c in candidates:
         if not c["valid"]:
             continue
-        if rank(c) < rank(choice):
+        if rank(c) < rank(judged):
             sys.exit(f"{c['file']} is valid and within 2 %, on target, settled (sigma <= 25) or a step closer to the input than the choice {choice['file']}")
         final = choice["valid"] and choice["remoteness"] == 0 and choice["on_target"] and choice["angle_sigma"] <= 25
         alike = (not final and c["layout"] == choice["layout"] and rank(c) == rank(choice) and
                  (c["bijective"] or not choice["bijective"]))
         if alike and c["angle_sigma"] < choice["angle_sigma"]:
             sys.exit(f"{c['file']} is valid, ranks as high and has better angles than the choice {choice['file']}")
-    print(f"choice {choice['file']}: remoteness {choice['remoteness']}, Hausdorff {choice['hausdorff']:.4f}, "
+    print(f"choice {choice['file']}: remoteness {judged['remoteness']}, Hausdorff {judged['hausdorff']:.4f}, "
           f"angle sigma {choice['angle_sigma']:.2f}")
 
 

@@ -8,7 +8,7 @@
 # choice is never farther from the input, by a step of remoteness, than any
 # valid candidate of any layout, and a search that ends at the first layout
 # makes no other; a layout asking for the patches the one before did is
-# skipped.
+# skipped; one that misses only the target is followed by a layout between.
 source "$(dirname "$0")/lib.sh"
 
 spot="$SSQ_SOURCE/tests/data/spot.obj"
@@ -51,6 +51,21 @@ grep -q "the 5×5 layout asks for the same [0-9]* patches as the one before: try
 jq -e '.valid and .distance.hausdorff_relative <= 0.02' genus8/quality.json >/dev/null ||
   fail "genus 8: $(jq -c '[.valid, .distance.hausdorff_relative]' genus8/quality.json)"
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" genus8 >/dev/null || fail "the choice among genus 8's layouts"
+# A valid result within 2 % that misses only the target (its patch count
+# between two grids') is followed by a layout between its own and the next:
+# spot simplified to 976 vertices, 586 quads wanted, had 704 from 44 patches
+# at 4 x 4 of its 3 x 3 layout (9 would be 396); the 4 x 4 layout's are on target.
+ssq-simplify -q "$spot" -n 976 -o spot976.obj
+ssq-quadrangulate spot976.obj -o spot976.quads.obj --keep spot976 2>spot976.err || fail "ssq-quadrangulate on spot976 failed"
+grep -q "quads, not within 15 % of 586: trying 4×4" spot976.err ||
+  fail "spot976: no layout between: $(grep 'trying' spot976.err)"
+[ -e spot976/layout.4/select.json ] || fail "spot976: layouts $(ls -d spot976/layout.*)"
+faces=$(grep -c '^f ' spot976.quads.obj)
+python3 -c "import sys; sys.exit(0 if abs($faces - 586) <= 0.15 * 586 else 1)" || fail "spot976: $faces faces for 586"
+jq -e '.valid and .distance.hausdorff_relative <= 0.02' spot976/quality.json >/dev/null ||
+  fail "spot976: $(jq -c '[.valid, .distance.hausdorff_relative]' spot976/quality.json)"
+[ "$(jq .density spot976/pipeline.json)" = 4 ] || fail "spot976: density $(jq .density spot976/pipeline.json)"
+python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" spot976 >/dev/null || fail "the choice among spot976's layouts"
 # commands.sh re-runs every layout to the same bytes.
 cp all.obj first.obj
 sh all/commands.sh 2>/dev/null || fail "commands.sh failed"

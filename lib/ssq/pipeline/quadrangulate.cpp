@@ -379,11 +379,11 @@ struct Layout {
   bool repeats_previous = false;  // the band chose `previous_eigenvalue` again: nothing else was run
 };
 
-// A layout whose band choice is `previous_eigenvalue` (the band search reaches
-// no higher frequency, as on the dragon at 5 × 5 and 3 × 3) stops after the band search.
+// A layout whose band choice is one of `earlier_eigenvalues` (the band search
+// reaches no higher frequency, as on the dragon at 5 × 5 and 3 × 3) stops after the band search.
 Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
                      int surface_vertices, const std::string& input, int target_faces, int density,
-                     std::optional<double> previous_eigenvalue) {
+                     const std::vector<double>& earlier_eigenvalues) {
   // §3.2: the band on a coarse approximation (or on the mesh itself when it is small).
   BandSearch band = band_search(run, surface, surface_vertices, target_faces, density,
                                   options.coarse_vertices, options.band_pairs, options.threads);
@@ -419,7 +419,8 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   const bool extrapolated = chosen_patches < kBandShortfall * layout.target_patches &&
                             (band.multiresolution || band.pairs < surface_vertices - 1 - options.fine_pairs);
   if (extrapolated) layout.eigenvalue *= double(layout.target_patches) / std::max(1, chosen_patches);
-  if (previous_eigenvalue && *previous_eigenvalue == layout.eigenvalue) {
+  if (std::find(earlier_eigenvalues.begin(), earlier_eigenvalues.end(), layout.eigenvalue) !=
+      earlier_eigenvalues.end()) {
     layout.repeats_previous = true;
     return layout;
   }
@@ -501,12 +502,18 @@ struct Result {
   std::string quads, param, refusal;
 };
 
+// ssq-quality's report on `quads` against the input, written to `name` in the current folder.
+io::Json measure(Runner& run, const QuadrangulateOptions& options, const std::string& input, const std::string& quads,
+                 const std::string& label, const std::string& name) {
+  run.stage(label, "ssq-quality",
+            {input, quads, "--json", "-o", run.file(name), "--threads", std::to_string(options.threads)});
+  return io::read_document(run.file(name), "quality");
+}
+
 // The result measured against the input (quality.json): its verdict is the report's.
 io::Json measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
                         const std::string& quads, QuadrangulateReport& report) {
-  run.stage("quality of the result", "ssq-quality",
-            {input, quads, "--json", "-o", run.file("quality.json"), "--threads", std::to_string(options.threads)});
-  io::Json quality = io::read_document(run.file("quality.json"), "quality");
+  io::Json quality = measure(run, options, input, quads, "quality of the result", "quality.json");
   report.valid = quality["valid"].get<bool>();
   report.failures = quality["failures"].get<std::vector<std::string>>();
   return quality;
@@ -624,13 +631,10 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
   run.record(remesh);
   if (remesh.status == kExitDataError) return std::nullopt;
   run.require_success(remesh);
-  auto measure = [&](const std::string& label, const std::string& mesh, const std::string& name) {
-    run.stage(label, "ssq-quality", {input, mesh, "--json", "-o", run.file(name), "--threads", threads});
-    return io::read_document(run.file(name), "quality");
-  };
-  const io::Json harmonic = measure("quality of the choice (harmonic charts)", quads, "quality.harmonic.json");
-  const io::Json stretched_quality = measure("quality of the choice (stretch-minimizing charts)", stretched.quads,
-                                             "quality.stretched.json");
+  const io::Json harmonic =
+      measure(run, options, input, quads, "quality of the choice (harmonic charts)", "quality.harmonic.json");
+  const io::Json stretched_quality = measure(run, options, input, stretched.quads,
+                                             "quality of the choice (stretch-minimizing charts)", "quality.stretched.json");
   auto hausdorff = [](const io::Json& q) { return q["distance"]["hausdorff_relative"].get<double>(); };
   auto sigma = [](const io::Json& q) { return q["angles"]["sigma"].get<double>(); };
   const bool on_target = std::abs(stretched_quality["quad"]["quads"].get<double>() - target_faces) <=
@@ -647,6 +651,27 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
   log::info(line);
   if (!taken) return std::nullopt;
   return stretched;
+}
+
+// The chosen candidate finished in the current folder: its quads (already
+// repaired and fitted) faired, and its complex tried again with
+// stretch-minimizing charts when it is farther than kCloseHausdorff.
+struct Finished {
+  std::string quads, param;
+  bool stretched = false;
+};
+Finished finish_choice(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
+                       const std::string& input, const Attempt& choice, int target_faces) {
+  const std::string quads = run.file("quads" + quads_extension(options.output));
+  run.stage("fair the choice", "ssq-fair",
+            {surface, choice.quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
+             quads});
+  const std::optional<Stretched> stretched =
+      options.stretch_rounds > 0 && choice.hausdorff > kCloseHausdorff
+          ? stretch_choice(run, options, surface, input, choice, quads, target_faces)
+          : std::nullopt;
+  if (stretched) return {stretched->quads, stretched->param, true};
+  return {quads, choice.param, false};
 }
 
 // The pipeline on one connected surface `mesh` (read from `input`).
@@ -675,60 +700,102 @@ Result quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, c
   std::optional<Attempt> best;
   std::size_t tried = 0;
   const std::vector<int> densities = layout_densities(options.preferred_density, options.smaller_layouts);
-  std::optional<double> previous_eigenvalue;
+  std::vector<int> searched;               // the densities whose candidates ran, in order
+  std::vector<double> earlier_eigenvalues;  // their band choices
   int previous_target_patches = 0;
-  const auto grid = [&](std::size_t k) { return std::to_string(densities[k]) + "×" + std::to_string(densities[k]); };
-  const auto next = [&](std::size_t k) { return k + 1 < densities.size() ? ": trying " + grid(k + 1) : std::string(); };
+  const auto grid = [](int d) { return std::to_string(d) + "×" + std::to_string(d); };
+  // One layout's candidates, in layout.<d>/ but for the first; the best so far
+  // is replaced only for what it lacks (Attempt::improves_on).
+  const auto search = [&](int density, bool first) {
+    if (!first) run.enter_subfolder("layout." + std::to_string(density));
+    Layout layout = search_layout(run, options, surface, surface_vertices, input, report.target_faces, density,
+                                  earlier_eigenvalues);
+    if (layout.repeats_previous) return layout;
+    earlier_eigenvalues.push_back(layout.eigenvalue);
+    searched.push_back(density);
+    tried += layout.tried;
+    if (layout.best && (!best || layout.best->improves_on(*best))) {
+      best = layout.best;
+      report.target_patches = layout.target_patches;
+      report.density = density;
+    } else if (first) {
+      report.target_patches = layout.target_patches;
+    }
+    return layout;
+  };
   for (std::size_t k = 0; k < densities.size() && !(best && best->acceptable()); ++k) {
-    if (k > 0) run.enter_subfolder("layout." + std::to_string(densities[k]));
-    Layout layout = search_layout(run, options, surface, surface_vertices, input, report.target_faces, densities[k],
-                                  previous_eigenvalue);
+    const std::string next = k + 1 < densities.size() ? ": trying " + grid(densities[k + 1]) : std::string();
+    const Layout layout = search(densities[k], k == 0);
     if (layout.repeats_previous && layout.target_patches == previous_target_patches) {
       // A high-genus surface's patch target is raised as far as 5 × 5 quads
       // per patch allow (select::target_patches), so the 5 × 5 layout may ask
       // for what the 8 × 8 one did (the wheel simplified to 9,308 vertices:
       // 223 patches for both); a smaller one still asks for more.
-      log::info("the " + grid(k) + " layout asks for the same " + std::to_string(layout.target_patches) +
-                " patches as the one before" + next(k));
+      log::info("the " + grid(densities[k]) + " layout asks for the same " + std::to_string(layout.target_patches) +
+                " patches as the one before" + next);
       continue;
     }
     if (layout.repeats_previous) {
       log::info("the band search reaches no higher frequency: no layout of smaller patches");
       break;
     }
-    previous_eigenvalue = layout.eigenvalue;
     previous_target_patches = layout.target_patches;
-    tried += layout.tried;
-    if (layout.best && (!best || layout.best->improves_on(*best))) {
-      best = layout.best;
-      report.target_patches = layout.target_patches;
-      report.density = densities[k];
-    } else if (k == 0) {
-      report.target_patches = layout.target_patches;
-    }
     if (k + 1 < densities.size() && !(best && best->acceptable()))
-      log::info("no candidate at " + grid(k) + " quads per patch is valid, within 2 % of the input and on target" +
-                next(k));
+      log::info("no candidate at " + grid(densities[k]) +
+                " quads per patch is valid, within 2 % of the input and on target" + next);
   }
-  run.enter_subfolder("");
+  // Valid and near but off target: its patch count fell between two grids'
+  // (the bunny at 3,000 quads: 139 patches at 5 × 5 are 3,475 quads, at 4 × 4
+  // 2,224), and a layout between its own and the next asks for other counts.
+  // Its candidate valid and on target but farther than 2 % is finished
+  // (faired, then stretch-minimizing charts tried) before it is judged: the
+  // bunny's at 4 × 4, 4.1 % away on harmonic charts, is 1.4 % on stretched ones.
+  std::optional<Attempt> between;
+  int between_density = 0, between_patches = 0;
+  if (best && best->failed_checks == 0 && best->near() && !best->on_target)
+    for (const int density : in_between_densities(searched, report.density)) {
+      log::info("the best candidate has " + std::to_string(best->quality["quad"]["quads"].get<long>()) +
+                " quads, not within 15 % of " + std::to_string(report.target_faces) + ": trying " + grid(density));
+      const Layout layout = search(density, false);
+      if (best->acceptable()) break;
+      if (layout.best && layout.best->failed_checks == 0 && layout.best->on_target) {
+        between = layout.best;
+        between_density = density;
+        between_patches = layout.target_patches;
+        break;
+      }
+    }
   if (!best)
     throw StageFailed("no candidate could be relaxed and remeshed (ssq-relax exited with status 1, or ssq-remesh with " +
                           std::to_string(kExitDataError) + ", on each of " + std::to_string(tried) + ")" + run.where(),
                       1);
+  const std::string refusal =
+      "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ";
+  if (between) {
+    const Finished finished = finish_choice(run, options, surface, input, *between, report.target_faces);
+    const io::Json quality = measure(run, options, input, finished.quads, "quality of the in-between choice",
+                                     "quality.finished.json");
+    const bool taken = quality["failures"].empty() &&
+                       quality["distance"]["hausdorff_relative"].get<double>() <= kAcceptableHausdorff;
+    log::info(std::string("the ") + grid(between_density) + " layout's choice, finished: " +
+              (taken ? "valid, on target and within 2 % of the input: taken"
+                     : "not valid or farther than 2 % from the input: the best candidate kept"));
+    if (taken) {
+      report.choice = between->candidate;
+      report.grid_density = between->grid_density;
+      report.density = between_density;
+      report.target_patches = between_patches;
+      report.stretched = finished.stretched;
+      run.enter_subfolder("");
+      return {finished.quads, finished.param, refusal};
+    }
+  }
+  run.enter_subfolder("");
   report.choice = best->candidate;
   report.grid_density = best->grid_density;
-  const std::string quads = run.file("quads" + quads_extension(options.output));
-  // The candidate's quads are already repaired and fitted: fairing and the offset are left.
-  run.stage("fair the choice", "ssq-fair",
-            {surface, best->quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
-             quads});
-  const std::optional<Stretched> stretched =
-      options.stretch_rounds > 0 && best->hausdorff > kCloseHausdorff
-          ? stretch_choice(run, options, surface, input, *best, quads, report.target_faces)
-          : std::nullopt;
-  report.stretched = stretched.has_value();
-  return {stretched ? stretched->quads : quads, stretched ? stretched->param : best->param,
-          "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: "};
+  const Finished finished = finish_choice(run, options, surface, input, *best, report.target_faces);
+  report.stretched = finished.stretched;
+  return {finished.quads, finished.param, refusal};
 }
 
 // An assembly: each connected component through its own ssq-quadrangulate
@@ -786,6 +853,25 @@ std::vector<int> layout_densities(int preferred, int smaller_layouts) {
   while (static_cast<int>(densities.size()) <= smaller_layouts && densities.back() > 2)
     densities.push_back(std::max(2, static_cast<int>(std::lround(kSmallerDensity * densities.back()))));
   return densities;
+}
+
+std::vector<int> in_between_densities(const std::vector<int>& searched, int chosen) {
+  std::vector<int> sorted = searched;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  const auto at = std::find(sorted.begin(), sorted.end(), chosen);
+  std::vector<int> between;
+  if (at == sorted.end()) return between;
+  // The geometric mean: patch counts go as 1 / d².
+  const auto mean = [](int a, int b) { return static_cast<int>(std::lround(std::sqrt(double(a) * b))); };
+  const auto add = [&](int d) {
+    if (!std::binary_search(sorted.begin(), sorted.end(), d) &&
+        std::find(between.begin(), between.end(), d) == between.end())
+      between.push_back(d);
+  };
+  if (at != sorted.begin()) add(mean(*(at - 1), chosen));
+  if (at + 1 != sorted.end()) add(mean(chosen, *(at + 1)));
+  return between;
 }
 
 namespace {

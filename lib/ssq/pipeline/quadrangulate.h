@@ -95,6 +95,12 @@ int default_target_faces(int input_vertices);
 // (8 → 8, 5, 3).
 std::vector<int> layout_densities(int preferred, int smaller_layouts);
 
+// The layouts between `chosen` and its neighbours among the `searched`
+// densities (the geometric mean of each pair, rounded), the smaller d first,
+// leaving out any already searched: where a valid, near result missed the face
+// target, a layout asking for another patch count may not (8, 5, 3 and 3 → 4).
+std::vector<int> in_between_densities(const std::vector<int>& searched, int chosen);
+
 // \throw StageFailed with the failing stage's exit status and its name,
 // InputError for an unusable input mesh, IoError for the work folder.
 QuadrangulateReport quadrangulate(const QuadrangulateOptions& options);
