@@ -20,6 +20,20 @@ grep -q '^%ssq vertices=160$' L.stl.mtx || fail "the STL torus was not welded to
 entries() { grep -v '^%' "$1" | tail -n +2 | awk '{print $3}' | sort; }
 diff <(entries L.mtx) <(entries L.stl.mtx) >/dev/null || fail "the STL torus has another operator"
 
+# Zero-area triangles are removed, with one warning, the surface unchanged: a
+# side of the torus split at its own first corner (two needles) collapses back
+# into the torus, the same operator; split at its midpoint on one side only (a
+# cap), the cap's side is flipped: one vertex more.
+python3 "$SSQ_SOURCE/tests/cli/split_side.py" torus.obj needles.obj needle
+ssq-laplace needles.obj -o L.needles.mtx 2>needles.err || fail "ssq-laplace refused the needles: $(cat needles.err)"
+grep -q "needles.obj: 2 zero-area triangles removed (0 edge flips, 1 collapses of coincident corners)" needles.err ||
+  fail "needles: $(cat needles.err)"
+diff <(entries L.mtx) <(entries L.needles.mtx) >/dev/null || fail "the needles did not collapse back into the torus"
+python3 "$SSQ_SOURCE/tests/cli/split_side.py" torus.obj cap.obj cap
+ssq-laplace cap.obj -o L.cap.mtx 2>cap.err || fail "ssq-laplace refused the cap: $(cat cap.err)"
+grep -q "cap.obj: 1 zero-area triangle removed (1 edge flips, 0 collapses" cap.err || fail "cap: $(cat cap.err)"
+grep -q '^%ssq vertices=161$' L.cap.mtx || fail "the capped torus lost or gained a vertex"
+
 # Same matrix whichever way the mesh arrives (only the %ssq source line differs).
 strip() { grep -v '^%ssq source=' "$1"; }
 diff <(strip L.mtx) <(strip L.stdin.mtx) >/dev/null || fail "stdin and file give different matrices"

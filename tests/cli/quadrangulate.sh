@@ -50,6 +50,17 @@ ssq-quadrangulate -q inside-out.obj -o inwork/inside-out.quads.obj --target-face
 [ "$(grep -c "inside-out.obj: the faces point inward" inside-out.err)" = 1 ] ||
   fail "expected one inside-out warning, got: $(cat inside-out.err)"
 jq -e '.valid' inwork/quality.json >/dev/null || fail "inside out: $(jq -c .failures inwork/quality.json)"
+# An input with zero-area triangles (a cap and, elsewhere, two needles) is
+# prepared once: the stages read that (input.obj in the work folder), so the
+# warning comes once, and the result is valid against the input as given.
+python3 "$SSQ_SOURCE/tests/cli/split_side.py" ellipsoid.obj capped1.obj cap
+python3 "$SSQ_SOURCE/tests/cli/split_side.py" capped1.obj degenerate.obj needle 3000
+ssq-quadrangulate degenerate.obj -o degenerate.quads.obj --target-faces 600 --keep degwork 2>degenerate.err ||
+  fail "ssq-quadrangulate on zero-area triangles failed: $(tail -1 degenerate.err)"
+[ "$(grep -c "zero-area triangles removed" degenerate.err)" = 1 ] ||
+  fail "expected one warning: $(grep -i "zero-area\|warning" degenerate.err)"
+[ -s degwork/input.obj ] || fail "the prepared input is not in the work folder"
+ssq-quality -q degenerate.obj degenerate.quads.obj --require-valid -o /dev/null || fail "not valid against the input"
 # Quiet, a stage's stderr goes to the work folder (stage-N.err, when not
 # empty); when its failure stops the pipeline it is passed on, before the
 # driver's own error. Here ssq-simplify, the first stage, fails.

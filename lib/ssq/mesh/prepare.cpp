@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "ssq/mesh/remove_zero_area.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -45,7 +46,7 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(soup.V(v, c))) fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
 
-  std::vector<std::array<int, 3>> triangles;
+  FaceList triangles;
   triangles.reserve(soup.faces.size());
   int polygons = 0;
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
@@ -67,13 +68,24 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   if (polygons > 0)
     log::warning(source + ": " + std::to_string(polygons) + " polygons with more than 3 sides were fan-triangulated");
 
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    Eigen::Vector3d a = soup.V.row(triangles[t][0]), b = soup.V.row(triangles[t][1]), c = soup.V.row(triangles[t][2]);
-    double twice_area = (b - a).cross(c - a).norm();
-    double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (!(twice_area > 1e-12 * longest))
-      fail("zero-area triangle " + std::to_string(t) + " (vertices " + std::to_string(triangles[t][0]) + ", " +
-           std::to_string(triangles[t][1]) + ", " + std::to_string(triangles[t][2]) + ")");
+  int zero_area = 0;
+  for (const auto& t : triangles) zero_area += is_zero_area(soup.V, t);
+  int collapsed = 0;
+  if (zero_area > 0) {
+    const FaceList original = triangles;
+    const ZeroAreaRemoval removal = remove_zero_area_triangles(soup.V, triangles);
+    if (removal.remaining >= 0) {
+      const auto& t = original[removal.remaining];
+      fail("zero-area triangle " + std::to_string(removal.remaining) + " (vertices " + std::to_string(t[0]) + ", " +
+           std::to_string(t[1]) + ", " + std::to_string(t[2]) +
+           "): no edge flip or collapse of coincident corners removes it");
+    }
+    triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [](const auto& t) { return t[0] < 0; }),
+                    triangles.end());
+    collapsed = removal.collapses;
+    log::warning(source + ": " + std::to_string(zero_area) + (zero_area == 1 ? " zero-area triangle" : " zero-area triangles") + " removed (" +
+                 std::to_string(removal.flips) + " edge flips, " + std::to_string(removal.collapses) +
+                 " collapses of coincident corners); the surface is unchanged");
   }
 
   // Drop unreferenced vertices, keeping the order of the others.
@@ -83,8 +95,8 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   int kept = 0;
   for (int v = 0; v < nv; ++v)
     if (new_index[v] == 0) new_index[v] = kept++;
-  if (kept < nv)
-    log::warning(source + ": dropped " + std::to_string(nv - kept) + " unreferenced vertices");
+  if (kept + collapsed < nv)
+    log::warning(source + ": dropped " + std::to_string(nv - kept - collapsed) + " unreferenced vertices");
   Vertices V(kept, 3);
   for (int v = 0; v < nv; ++v)
     if (new_index[v] >= 0) V.row(new_index[v]) = soup.V.row(v);

@@ -18,9 +18,11 @@ struct PreparePolicy {
 };
 
 // Checks, in order: the vertex limit, non-finite coordinates, out-of-range indices, faces with
-// fewer than 3 or repeated vertices, zero-area triangles (twice the area below
-// 1e-12 times the squared longest edge), then drops unreferenced vertices with
-// a warning, builds the adjacency (non-manifold edges and vertices,
+// fewer than 3 or repeated vertices, then removes zero-area triangles (twice
+// the area below 1e-12 times the squared longest edge) by edge flips and
+// collapses of coincident corners where that keeps the surface and the mesh
+// manifold (remove_zero_area.h; refused where it cannot), with a warning, then
+// drops unreferenced vertices with a warning, builds the adjacency (non-manifold edges and vertices,
 // inconsistent orientation) and applies the policy on boundary and components.
 // \throw InputError "<source>: <problem>" on the first violation.
 TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const PreparePolicy& policy = {});

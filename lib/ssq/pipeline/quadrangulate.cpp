@@ -18,6 +18,7 @@
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/components.h"
+#include "ssq/mesh/prepare.h"
 #include "ssq/mesh/signed_volume.h"
 #include "ssq/mesh/split_long_edges.h"
 #include "ssq/pipeline/process.h"
@@ -904,8 +905,13 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   // Refuse a bad input before creating anything.
   mesh::PreparePolicy policy;  // an assembly is remeshed part by part
   policy.allow_components = true;
-  const mesh::TriMesh mesh = io::load_mesh(options.input, policy);
+  const mesh::PolygonSoup soup = io::read_polygon_soup(options.input);
+  const mesh::TriMesh mesh = mesh::prepare_mesh(soup, io::display_name(options.input), policy);
   warn_if_inside_out(mesh, options.input);
+  // What preparing changed (zero-area triangles removed, polygons split,
+  // unused vertices dropped) every stage would change again, warning each time.
+  const mesh::PolygonSoup prepared = io::to_soup(mesh);
+  const bool edited = prepared.V != soup.V || prepared.faces != soup.faces;
   std::string input = fs::absolute(options.input).string();
   report.target_faces = options.target_faces ? *options.target_faces
                         : options.target_vertices ? *options.target_vertices  // V ≈ F on a closed quad mesh
@@ -938,11 +944,13 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
   io::require_writable_folder(options.output);
 
   Runner run(options, report, folder);
-  if (options.input == "-") {
-    // Every stage reads the input from a file: stdin's mesh, as read, is kept in the work folder.
+  if (options.input == "-" || edited) {
+    // Every stage reads the input from a file: stdin's mesh, or the input as
+    // prepared, is kept in the work folder, and the result is measured against it.
     input = run.file("input.obj");
-    io::write_mesh(input, io::to_soup(mesh));
-    run.note("input.obj: the mesh read from stdin, written by ssq-quadrangulate");
+    io::write_mesh(input, prepared);
+    run.note(options.input == "-" ? "input.obj: the mesh read from stdin, written by ssq-quadrangulate"
+                                  : "input.obj: " + options.input + " as prepared (see its warnings), written by ssq-quadrangulate");
   }
   Result result = mesh.num_components() > 1 ? quadrangulate_components(run, options, mesh, input, report)
                                             : quadrangulate_surface(run, options, mesh, input, report);
