@@ -34,6 +34,16 @@ ssq-laplace cap.obj -o L.cap.mtx 2>cap.err || fail "ssq-laplace refused the cap:
 grep -q "cap.obj: 1 zero-area triangle removed (1 edge flips, 0 collapses" cap.err || fail "cap: $(cat cap.err)"
 grep -q '^%ssq vertices=161$' L.cap.mtx || fail "the capped torus lost or gained a vertex"
 
+# The torus as an unwelded OBJ (each face with its own corners, as some
+# exporters write them): open along every edge, closed once welded, so welded
+# with a warning: the same operator.
+awk '/^v / {v[++n] = $0} /^f / {for (k = 2; k <= 4; ++k) print v[$k]; m += 3; print "f", m - 2, m - 1, m > "faces.tmp"}' torus.obj >unwelded.obj
+cat faces.tmp >>unwelded.obj
+ssq-laplace unwelded.obj -o L.unwelded.mtx 2>unwelded.err || fail "ssq-laplace refused the unwelded torus: $(cat unwelded.err)"
+grep -q "unwelded.obj: the surface is closed once its 800 vertices at another's position are welded" unwelded.err ||
+  fail "unwelded: $(cat unwelded.err)"
+diff <(entries L.mtx) <(entries L.unwelded.mtx) >/dev/null || fail "the unwelded torus has another operator"
+
 # Same matrix whichever way the mesh arrives (only the %ssq source line differs).
 strip() { grep -v '^%ssq source=' "$1"; }
 diff <(strip L.mtx) <(strip L.stdin.mtx) >/dev/null || fail "stdin and file give different matrices"

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "ssq/mesh/remove_zero_area.h"
 #include "ssq/util/errors.h"
@@ -31,6 +33,26 @@ int repeated_positions(const Vertices& V) {
   for (Eigen::Index v = 0; v < V.rows(); ++v) points[v] = {V(v, 0), V(v, 1), V(v, 2)};
   std::sort(points.begin(), points.end());
   return static_cast<int>(points.end() - std::unique(points.begin(), points.end()));
+}
+
+// Every vertex at the position of a lower-numbered one replaced by that one,
+// the others renumbered in order.
+PolygonSoup weld_repeated_positions(const PolygonSoup& soup) {
+  std::map<std::array<double, 3>, int> first;
+  std::vector<int> index(static_cast<std::size_t>(soup.V.rows()));
+  PolygonSoup welded;
+  std::vector<int> kept;
+  for (Eigen::Index v = 0; v < soup.V.rows(); ++v) {
+    const auto [it, added] = first.try_emplace({soup.V(v, 0), soup.V(v, 1), soup.V(v, 2)}, static_cast<int>(kept.size()));
+    if (added) kept.push_back(static_cast<int>(v));
+    index[v] = it->second;
+  }
+  welded.V.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t i = 0; i < kept.size(); ++i) welded.V.row(static_cast<Eigen::Index>(i)) = soup.V.row(kept[i]);
+  welded.faces = soup.faces;
+  for (auto& face : welded.faces)
+    for (int& v : face) v = index[v];
+  return welded;
 }
 
 }  // namespace
@@ -104,19 +126,39 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) F(static_cast<int>(t), k) = new_index[triangles[t][k]];
 
+  // An unwelded export (every face with its own corners, as OBJ and PLY
+  // files from some exporters have them) is open along every edge, or
+  // non-manifold where some corners are shared: welded, it may be the closed
+  // surface it shows.
+  const auto welded = [&]() -> std::optional<TriMesh> {
+    if (!policy.weld_if_open || policy.allow_boundary) return std::nullopt;
+    const int repeated = repeated_positions(soup.V);
+    if (repeated == 0) return std::nullopt;
+    PreparePolicy once = policy;
+    once.weld_if_open = false;
+    try {
+      TriMesh closed = prepare_mesh(weld_repeated_positions(soup), source, once);
+      log::warning(source + ": the surface is closed once its " + std::to_string(repeated) +
+                   " vertices at another's position are welded to it (an unwelded export): welded");
+      return closed;
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  };
   TriMesh mesh;
   try {
     mesh = TriMesh(std::move(V), std::move(F));
   } catch (const InputError& e) {
+    if (auto closed = welded()) return std::move(*closed);
     fail(e.what());
   }
   if (!policy.allow_boundary && !mesh.is_closed()) {
-    const int repeated = repeated_positions(mesh.V());
+    if (auto closed = welded()) return std::move(*closed);
+    const int repeated = repeated_positions(soup.V);
     fail("surface is not closed: " + std::to_string(mesh.num_boundary_edges()) + " boundary edges in " +
          std::to_string(mesh.boundary_loops().size()) + " loops (this stage needs a closed surface)" +
          (repeated ? "; " + std::to_string(repeated) +
-                         " vertices repeat another's position: weld coincident vertices first (an unwelded "
-                         "export, as from STL)"
+                         " vertices repeat another's position, and welding them does not close it"
                    : ""));
   }
   if (!policy.allow_components && mesh.num_components() > 1)

@@ -15,6 +15,9 @@ struct PreparePolicy {
   // Refuse larger meshes up front, before any stage allocates per-vertex
   // matrices: a batch job fails in a second instead of exhausting memory.
   long long max_vertices = 20'000'000;
+  // A surface that is open but closed once vertices at exactly one position
+  // are welded (an unwelded export) is welded, with a warning.
+  bool weld_if_open = true;
 };
 
 // Checks, in order: the vertex limit, non-finite coordinates, out-of-range indices, faces with

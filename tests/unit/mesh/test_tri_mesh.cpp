@@ -173,7 +173,18 @@ TEST_CASE("prepare_mesh names each defect", "[mesh]") {
       unwelded.faces.resize(f + 1);
       unwelded.faces[f].push_back(static_cast<int>(3 * f + k));
     }
-  expect_refusal(unwelded, "8 vertices repeat another's position: weld coincident vertices first");
+  // Welded, it is the tetrahedron: accepted, with a warning.
+  const mesh::TriMesh welded = mesh::prepare_mesh(unwelded, "in.obj");
+  CHECK(welded.num_vertices() == 4);
+  CHECK(welded.is_closed());
+  CHECK(welded.surface_area() == Approx(mesh::prepare_mesh(tet, "in.obj").surface_area()));
+  mesh::PreparePolicy as_is;
+  as_is.weld_if_open = false;
+  expect_refusal(unwelded, "12 boundary edges", as_is);
+  // Open even when welded: refused, saying so.
+  mesh::PolygonSoup unwelded_open = unwelded;
+  unwelded_open.faces.pop_back();
+  expect_refusal(unwelded_open, "vertices repeat another's position, and welding them does not close it");
 
   auto extra = tet;
   extra.V.conservativeResize(6, 3);
