@@ -43,7 +43,8 @@ PolygonSoup weld_repeated_positions(const PolygonSoup& soup) {
   PolygonSoup welded;
   std::vector<int> kept;
   for (Eigen::Index v = 0; v < soup.V.rows(); ++v) {
-    const auto [it, added] = first.try_emplace({soup.V(v, 0), soup.V(v, 1), soup.V(v, 2)}, static_cast<int>(kept.size()));
+    const auto [it, added] =
+        first.try_emplace({soup.V(v, 0), soup.V(v, 1), soup.V(v, 2)}, static_cast<int>(kept.size()));
     if (added) kept.push_back(static_cast<int>(v));
     index[v] = it->second;
   }
@@ -90,6 +91,26 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   if (polygons > 0)
     log::warning(source + ": " + std::to_string(polygons) + " polygons with more than 3 sides were fan-triangulated");
 
+  // An unwelded export (every face with its own corners, as OBJ and PLY
+  // files from some exporters have them) is open along every edge, or
+  // non-manifold where some corners are shared: welded, it may be the closed
+  // surface it shows.
+  const auto welded = [&]() -> std::optional<TriMesh> {
+    if (!policy.weld_if_open || policy.allow_boundary) return std::nullopt;
+    const int repeated = repeated_positions(soup.V);
+    if (repeated == 0) return std::nullopt;
+    PreparePolicy once = policy;
+    once.weld_if_open = false;
+    try {
+      TriMesh closed = prepare_mesh(weld_repeated_positions(soup), source, once);
+      log::warning(source + ": the surface is closed once its " + std::to_string(repeated) +
+                   " vertices at another's position are welded to it (an unwelded export): welded");
+      return closed;
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  };
+
   int zero_area = 0;
   for (const auto& t : triangles) zero_area += is_zero_area(soup.V, t);
   int collapsed = 0;
@@ -97,6 +118,7 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
     const FaceList original = triangles;
     const ZeroAreaRemoval removal = remove_zero_area_triangles(soup.V, triangles);
     if (removal.remaining >= 0) {
+      if (auto closed = welded()) return std::move(*closed);  // a cap in an unwelded export has no neighbour
       const auto& t = original[removal.remaining];
       fail("zero-area triangle " + std::to_string(removal.remaining) + " (vertices " + std::to_string(t[0]) + ", " +
            std::to_string(t[1]) + ", " + std::to_string(t[2]) +
@@ -105,7 +127,8 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
     triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [](const auto& t) { return t[0] < 0; }),
                     triangles.end());
     collapsed = removal.collapses;
-    log::warning(source + ": " + std::to_string(zero_area) + (zero_area == 1 ? " zero-area triangle" : " zero-area triangles") + " removed (" +
+    log::warning(source + ": " + std::to_string(zero_area) +
+                 (zero_area == 1 ? " zero-area triangle" : " zero-area triangles") + " removed (" +
                  std::to_string(removal.flips) + " edge flips, " + std::to_string(removal.collapses) +
                  " collapses of coincident corners); the surface is unchanged");
   }
@@ -126,25 +149,6 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) F(static_cast<int>(t), k) = new_index[triangles[t][k]];
 
-  // An unwelded export (every face with its own corners, as OBJ and PLY
-  // files from some exporters have them) is open along every edge, or
-  // non-manifold where some corners are shared: welded, it may be the closed
-  // surface it shows.
-  const auto welded = [&]() -> std::optional<TriMesh> {
-    if (!policy.weld_if_open || policy.allow_boundary) return std::nullopt;
-    const int repeated = repeated_positions(soup.V);
-    if (repeated == 0) return std::nullopt;
-    PreparePolicy once = policy;
-    once.weld_if_open = false;
-    try {
-      TriMesh closed = prepare_mesh(weld_repeated_positions(soup), source, once);
-      log::warning(source + ": the surface is closed once its " + std::to_string(repeated) +
-                   " vertices at another's position are welded to it (an unwelded export): welded");
-      return closed;
-    } catch (const InputError&) {
-      return std::nullopt;
-    }
-  };
   TriMesh mesh;
   try {
     mesh = TriMesh(std::move(V), std::move(F));

@@ -634,8 +634,9 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
   run.require_success(remesh);
   const io::Json harmonic =
       measure(run, options, input, quads, "quality of the choice (harmonic charts)", "quality.harmonic.json");
-  const io::Json stretched_quality = measure(run, options, input, stretched.quads,
-                                             "quality of the choice (stretch-minimizing charts)", "quality.stretched.json");
+  const io::Json stretched_quality =
+      measure(run, options, input, stretched.quads, "quality of the choice (stretch-minimizing charts)",
+              "quality.stretched.json");
   auto hausdorff = [](const io::Json& q) { return q["distance"]["hausdorff_relative"].get<double>(); };
   auto sigma = [](const io::Json& q) { return q["angles"]["sigma"].get<double>(); };
   const bool on_target = std::abs(stretched_quality["quad"]["quads"].get<double>() - target_faces) <=
@@ -949,8 +950,9 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     // prepared, is kept in the work folder, and the result is measured against it.
     input = run.file("input.obj");
     io::write_mesh(input, prepared);
-    run.note(options.input == "-" ? "input.obj: the mesh read from stdin, written by ssq-quadrangulate"
-                                  : "input.obj: " + options.input + " as prepared (see its warnings), written by ssq-quadrangulate");
+    run.note(options.input == "-"
+                 ? "input.obj: the mesh read from stdin, written by ssq-quadrangulate"
+                 : "input.obj: " + options.input + " as prepared (see its warnings), written by ssq-quadrangulate");
   }
   Result result = mesh.num_components() > 1 ? quadrangulate_components(run, options, mesh, input, report)
                                             : quadrangulate_surface(run, options, mesh, input, report);
