@@ -6,7 +6,7 @@ make_bad_input_fixtures() {
   ssq-laplace torus.obj -o torus.L.mtx --mass torus.M.mtx
   : > empty.obj
   head -c 2048 /dev/urandom > garbage.bin
-  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 2 4\n' > nonmanifold.obj
+  printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n' > nonmanifold.obj
   printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 4 3\n' > flipped.obj
   printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > open.obj
   printf 'v 0 0 nan\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > nan.obj

@@ -44,6 +44,12 @@ grep -q "unwelded.obj: the surface is closed once its 800 vertices at another's 
   fail "unwelded: $(cat unwelded.err)"
 diff <(entries L.mtx) <(entries L.unwelded.mtx) >/dev/null || fail "the unwelded torus has another operator"
 
+# A face written twice is read once: the torus's operator.
+{ cat torus.obj; grep '^f ' torus.obj | head -1; } >twice.obj
+ssq-laplace twice.obj -o L.twice.mtx 2>twice.err || fail "ssq-laplace refused a face written twice: $(cat twice.err)"
+grep -q "twice.obj: dropped 1 faces on the same three vertices as another" twice.err || fail "twice: $(cat twice.err)"
+diff <(entries L.mtx) <(entries L.twice.mtx) >/dev/null || fail "a face written twice changed the operator"
+
 # Same matrix whichever way the mesh arrives (only the %ssq source line differs).
 strip() { grep -v '^%ssq source=' "$1"; }
 diff <(strip L.mtx) <(strip L.stdin.mtx) >/dev/null || fail "stdin and file give different matrices"

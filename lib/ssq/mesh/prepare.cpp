@@ -5,7 +5,10 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <tuple>
+#include <utility>
 
+#include "ssq/mesh/manifold_repair.h"
 #include "ssq/mesh/remove_zero_area.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
@@ -133,29 +136,47 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
                  " collapses of coincident corners); the surface is unchanged");
   }
 
-  // Drop unreferenced vertices, keeping the order of the others.
-  std::vector<int> new_index(nv, -1);
-  for (const auto& t : triangles)
-    for (int v : t) new_index[v] = 0;
-  int kept = 0;
-  for (int v = 0; v < nv; ++v)
-    if (new_index[v] == 0) new_index[v] = kept++;
-  if (kept + collapsed < nv)
-    log::warning(source + ": dropped " + std::to_string(nv - kept - collapsed) + " unreferenced vertices");
-  Vertices V(kept, 3);
-  for (int v = 0; v < nv; ++v)
-    if (new_index[v] >= 0) V.row(new_index[v]) = soup.V.row(v);
-  Faces F(static_cast<int>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) F(static_cast<int>(t), k) = new_index[triangles[t][k]];
-
+  // Unreferenced vertices dropped (the others keep their order), then the adjacency built.
+  const auto build = [](const Vertices& points, const FaceList& faces) {
+    const auto total = static_cast<int>(points.rows());
+    std::vector<int> new_index(total, -1);
+    for (const auto& t : faces)
+      for (int v : t) new_index[v] = 0;
+    int kept = 0;
+    for (int v = 0; v < total; ++v)
+      if (new_index[v] == 0) new_index[v] = kept++;
+    Vertices V(kept, 3);
+    for (int v = 0; v < total; ++v)
+      if (new_index[v] >= 0) V.row(new_index[v]) = points.row(v);
+    Faces F(static_cast<int>(faces.size()), 3);
+    for (std::size_t t = 0; t < faces.size(); ++t)
+      for (int k = 0; k < 3; ++k) F(static_cast<int>(t), k) = new_index[faces[t][k]];
+    return std::make_pair(TriMesh(std::move(V), std::move(F)), total - kept);
+  };
   TriMesh mesh;
+  int dropped = 0;
   try {
-    mesh = TriMesh(std::move(V), std::move(F));
+    std::tie(mesh, dropped) = build(soup.V, triangles);
   } catch (const InputError& e) {
-    if (auto closed = welded()) return std::move(*closed);
-    fail(e.what());
+    // Faces that are not manifold as they are may be so once a face written
+    // twice is written once (manifold_repair.h).
+    FaceList faces = triangles;
+    const int duplicates = remove_duplicate_faces(faces);
+    std::optional<std::pair<TriMesh, int>> repaired;
+    if (duplicates > 0) try {
+        repaired = build(soup.V, faces);
+      } catch (const InputError&) {
+      }
+    if (!repaired) {
+      if (auto closed = welded()) return std::move(*closed);
+      fail(e.what());
+    }
+    std::tie(mesh, dropped) = std::move(*repaired);
+    log::warning(source + ": dropped " + std::to_string(duplicates) +
+                 " faces on the same three vertices as another (a face written twice, or a two-sided pair)");
   }
+  if (dropped > collapsed)
+    log::warning(source + ": dropped " + std::to_string(dropped - collapsed) + " unreferenced vertices");
   if (!policy.allow_boundary && !mesh.is_closed()) {
     if (auto closed = welded()) return std::move(*closed);
     const int repeated = repeated_positions(soup.V);

@@ -20,13 +20,16 @@ struct PreparePolicy {
   bool weld_if_open = true;
 };
 
-// Checks, in order: the vertex limit, non-finite coordinates, out-of-range indices, faces with
-// fewer than 3 or repeated vertices, then removes zero-area triangles (twice
-// the area below 1e-12 times the squared longest edge) by edge flips and
-// collapses of coincident corners where that keeps the surface and the mesh
-// manifold (remove_zero_area.h; refused where it cannot), with a warning, then
-// drops unreferenced vertices with a warning, builds the adjacency (non-manifold edges and vertices,
-// inconsistent orientation) and applies the policy on boundary and components.
+// Checks, in order: the vertex limit, non-finite coordinates, out-of-range
+// indices, faces with fewer than 3 or repeated vertices; then removes
+// zero-area triangles (twice the area below 1e-12 times the squared longest
+// edge) by edge flips and collapses of coincident corners where that keeps the
+// surface and the mesh manifold (remove_zero_area.h; refused where it cannot),
+// drops unreferenced vertices and builds the adjacency (non-manifold edges and
+// vertices, inconsistent orientation). Faces that are not manifold so are
+// read again with duplicate faces dropped (manifold_repair.h), and a surface
+// still refused, or open, is tried welded (weld_if_open); each repair warns.
+// Last, the policy on boundary and components.
 // \throw InputError "<source>: <problem>" on the first violation.
 TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const PreparePolicy& policy = {});
 

@@ -49,7 +49,7 @@ class Editor {
   // The longest side (a, b) of cap t flipped: t and the triangle beyond become two halves of that one.
   Outcome flip(int t, ZeroAreaRemoval& removal) {
     const auto& tri = faces_[t];
-    int k = longest_side(tri);
+    const int k = longest_side(tri);
     const int a = tri[k], b = tri[(k + 1) % 3], m = tri[(k + 2) % 3];
     const auto across = half_edges_.find(directed(b, a));
     if (across == half_edges_.end()) return Outcome::Impossible;
@@ -70,11 +70,9 @@ class Editor {
   // The shortest side (a, b) of needle t collapsed into its lower-numbered corner.
   Outcome collapse(int t, ZeroAreaRemoval& removal) {
     const auto& tri = faces_[t];
-    int k = shortest_side(tri);
+    const int k = shortest_side(tri);
     const int a = tri[k], b = tri[(k + 1) % 3];
-    const double side = (corner(V_, a) - corner(V_, b)).norm();
-    const double longest = (corner(V_, tri[longest_side(tri)]) - corner(V_, tri[(longest_side(tri) + 1) % 3])).norm();
-    if (side > kCoincidentSide * longest) return Outcome::Impossible;
+    if (side_length(tri, k) > kCoincidentSide * side_length(tri, longest_side(tri))) return Outcome::Impossible;
     const auto across = half_edges_.find(directed(b, a));
     if (across == half_edges_.end()) return Outcome::Impossible;
     const int n = across->second;
@@ -109,15 +107,16 @@ class Editor {
   }
 
  private:
+  // Side k runs from corner k to corner k + 1.
+  double side_length(const std::array<int, 3>& t, int k) const {
+    return (corner(V_, t[k]) - corner(V_, t[(k + 1) % 3])).norm();
+  }
   int longest_side(const std::array<int, 3>& t) const { return extreme_side(t, true); }
   int shortest_side(const std::array<int, 3>& t) const { return extreme_side(t, false); }
   int extreme_side(const std::array<int, 3>& t, bool longest) const {
     int best = 0;
-    double best_length = (corner(V_, t[0]) - corner(V_, t[1])).squaredNorm();
-    for (int k = 1; k < 3; ++k) {
-      const double length = (corner(V_, t[k]) - corner(V_, t[(k + 1) % 3])).squaredNorm();
-      if (longest ? length > best_length : length < best_length) best = k, best_length = length;
-    }
+    for (int k = 1; k < 3; ++k)
+      if (longest ? side_length(t, k) > side_length(t, best) : side_length(t, k) < side_length(t, best)) best = k;
     return best;
   }
   bool adjacent(int u, int v) const {
