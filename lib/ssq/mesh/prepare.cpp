@@ -29,15 +29,6 @@ std::string face_text(const std::vector<int>& face) {
   return s;
 }
 
-// Vertices at exactly the position of a lower-numbered one: what an
-// unwelded export (every face with its own corners, as STL stores them) has.
-int repeated_positions(const Vertices& V) {
-  std::vector<std::array<double, 3>> points(V.rows());
-  for (Eigen::Index v = 0; v < V.rows(); ++v) points[v] = {V(v, 0), V(v, 1), V(v, 2)};
-  std::sort(points.begin(), points.end());
-  return static_cast<int>(points.end() - std::unique(points.begin(), points.end()));
-}
-
 // Every vertex at the position of a lower-numbered one replaced by that one,
 // the others renumbered in order.
 PolygonSoup weld_repeated_positions(const PolygonSoup& soup) {
@@ -100,12 +91,13 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
   // surface it shows.
   const auto welded = [&]() -> std::optional<TriMesh> {
     if (!policy.weld_if_open || policy.allow_boundary) return std::nullopt;
-    const int repeated = repeated_positions(soup.V);
+    const PolygonSoup one_per_position = weld_repeated_positions(soup);
+    const auto repeated = soup.V.rows() - one_per_position.V.rows();
     if (repeated == 0) return std::nullopt;
     PreparePolicy once = policy;
     once.weld_if_open = false;
     try {
-      TriMesh closed = prepare_mesh(weld_repeated_positions(soup), source, once);
+      TriMesh closed = prepare_mesh(one_per_position, source, once);
       log::warning(source + ": the surface is closed once its " + std::to_string(repeated) +
                    " vertices at another's position are welded to it (an unwelded export): welded");
       return closed;
@@ -179,7 +171,7 @@ TriMesh prepare_mesh(const PolygonSoup& soup, const std::string& source, const P
     log::warning(source + ": dropped " + std::to_string(dropped - collapsed) + " unreferenced vertices");
   if (!policy.allow_boundary && !mesh.is_closed()) {
     if (auto closed = welded()) return std::move(*closed);
-    const int repeated = repeated_positions(soup.V);
+    const auto repeated = soup.V.rows() - weld_repeated_positions(soup).V.rows();
     fail("surface is not closed: " + std::to_string(mesh.num_boundary_edges()) + " boundary edges in " +
          std::to_string(mesh.boundary_loops().size()) + " loops (this stage needs a closed surface)" +
          (repeated ? "; " + std::to_string(repeated) +

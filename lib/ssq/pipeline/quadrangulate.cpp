@@ -612,9 +612,12 @@ std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& opt
 struct Stretched {
   std::string param, quads;
 };
-std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
-                                        const std::string& input, const Attempt& choice, const std::string& quads,
-                                        int target_faces) {
+struct StretchTry {
+  std::optional<Stretched> taken;
+  bool measured = false;  // quality.harmonic.json and quality.stretched.json were written
+};
+StretchTry stretch_choice(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
+                          const std::string& input, const Attempt& choice, const std::string& quads, int target_faces) {
   const std::string extension = fs::path(quads).extension().string();
   const Stretched stretched{run.file("param.stretched.json"), run.file("quads.stretched" + extension)};
   const std::string threads = std::to_string(options.threads);
@@ -623,14 +626,14 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
                   {surface, choice.complex, "--best-effort", "--max-refinements", "0", "--stretch-rounds",
                    std::to_string(options.stretch_rounds), "-o", stretched.param});
   run.record(relax);
-  if (relax.status == 1) return std::nullopt;
+  if (relax.status == 1) return {};
   run.require_success(relax);
-  if (io::read_document(stretched.param, "param")["stretch"]["rounds"].get<int>() == 0) return std::nullopt;
+  if (io::read_document(stretched.param, "param")["stretch"]["rounds"].get<int>() == 0) return {};
   const StageRun remesh = run.execute("remesh it", "ssq-remesh",
                                       {surface, stretched.param, "--target-faces", std::to_string(target_faces),
                                        "--threads", threads, "-o", stretched.quads});
   run.record(remesh);
-  if (remesh.status == kExitDataError) return std::nullopt;
+  if (remesh.status == kExitDataError) return {};
   run.require_success(remesh);
   const io::Json harmonic =
       measure(run, options, input, quads, "quality of the choice (harmonic charts)", "quality.harmonic.json");
@@ -651,8 +654,8 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
                 sigma(stretched_quality), stretched_quality["failures"].empty() ? "" : ", not valid",
                 taken ? "taken" : "harmonic charts kept");
   log::info(line);
-  if (!taken) return std::nullopt;
-  return stretched;
+  if (!taken) return {std::nullopt, true};
+  return {stretched, true};
 }
 
 // The chosen candidate finished in the current folder: its quads (already
@@ -661,6 +664,7 @@ std::optional<Stretched> stretch_choice(Runner& run, const QuadrangulateOptions&
 struct Finished {
   std::string quads, param;
   bool stretched = false;
+  std::string quality;  // ssq-quality's report on `quads`, when the stretch-minimizing try wrote one
 };
 Finished finish_choice(Runner& run, const QuadrangulateOptions& options, const std::string& surface,
                        const std::string& input, const Attempt& choice, int target_faces) {
@@ -668,12 +672,11 @@ Finished finish_choice(Runner& run, const QuadrangulateOptions& options, const s
   run.stage("fair the choice", "ssq-fair",
             {surface, choice.quads, "--smooth", "0", "--fit", "0", "--threads", std::to_string(options.threads), "-o",
              quads});
-  const std::optional<Stretched> stretched =
-      options.stretch_rounds > 0 && choice.hausdorff > kCloseHausdorff
-          ? stretch_choice(run, options, surface, input, choice, quads, target_faces)
-          : std::nullopt;
-  if (stretched) return {stretched->quads, stretched->param, true};
-  return {quads, choice.param, false};
+  const StretchTry stretch = options.stretch_rounds > 0 && choice.hausdorff > kCloseHausdorff
+                                 ? stretch_choice(run, options, surface, input, choice, quads, target_faces)
+                                 : StretchTry{};
+  if (stretch.taken) return {stretch.taken->quads, stretch.taken->param, true, run.file("quality.stretched.json")};
+  return {quads, choice.param, false, stretch.measured ? run.file("quality.harmonic.json") : ""};
 }
 
 // The pipeline on one connected surface `mesh` (read from `input`).
@@ -775,8 +778,12 @@ Result quadrangulate_surface(Runner& run, const QuadrangulateOptions& options, c
       "none of the " + std::to_string(tried) + " candidates gave a valid quad mesh (the best: ";
   if (between) {
     const Finished finished = finish_choice(run, options, surface, input, *between, report.target_faces);
-    const io::Json quality = measure(run, options, input, finished.quads, "quality of the in-between choice",
-                                     "quality.finished.json");
+    // The stretch-minimizing try measured the finished quads already, unless it did not run.
+    if (finished.quality.empty())
+      measure(run, options, input, finished.quads, "quality of the in-between choice", "quality.finished.json");
+    else
+      run.copy(finished.quality, run.file("quality.finished.json"));
+    const io::Json quality = io::read_document(run.file("quality.finished.json"), "quality");
     const bool taken = quality["failures"].empty() &&
                        quality["distance"]["hausdorff_relative"].get<double>() <= kAcceptableHausdorff;
     log::info(std::string("the ") + grid(between_density) + " layout's choice, finished: " +
