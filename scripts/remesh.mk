@@ -21,6 +21,8 @@ BAND_PAIRS ?= 81
 CANDIDATES ?= 20
 MAX_CANDIDATES ?= 8
 DENSITY ?= 8
+# X,Y,Z: prefer eigenfunctions whose gradient follows it (ssq-select --align).
+ALIGN ?=
 # Empty: 0.6 × the input's vertex count.
 TARGET_FACES ?=
 
@@ -49,6 +51,8 @@ $(OUT)/%/band.opts: FORCE
 	@mkdir -p $(@D); echo '$(BAND_PAIRS) $(TARGET_FACES) $(DENSITY)' | cmp -s - $@ || echo '$(BAND_PAIRS) $(TARGET_FACES) $(DENSITY)' > $@
 $(OUT)/%/select.opts: FORCE
 	@mkdir -p $(@D); echo '$(CANDIDATES) $(MAX_CANDIDATES) $(TARGET_FACES) $(DENSITY)' | cmp -s - $@ || echo '$(CANDIDATES) $(MAX_CANDIDATES) $(TARGET_FACES) $(DENSITY)' > $@
+$(OUT)/%/align.opts: FORCE
+	@mkdir -p $(@D); echo '$(ALIGN)' | cmp -s - $@ || echo '$(ALIGN)' > $@
 $(OUT)/%/remesh.opts: FORCE
 	@mkdir -p $(@D); echo '$(TARGET_FACES)' | cmp -s - $@ || echo '$(TARGET_FACES)' > $@
 
@@ -79,9 +83,9 @@ $(OUT)/%/eigs.json: $(OUT)/%/L.mtx $(OUT)/%/M.mtx $(OUT)/%/band.json $(OUT)/%/se
 	  --sigma $$(jq .choice.mass_adjusted_eigenvalue $(OUT)/$*/band.json) -o $@
 
 # §5.4: the base complex; §5.1–5.2: relaxation; §5.3: remeshing.
-$(OUT)/%/complex.json $(OUT)/%/select.json: $(OUT)/%/surface.obj $(OUT)/%/eigs.json $(OUT)/%/band.json $(OUT)/%/select.opts
+$(OUT)/%/complex.json $(OUT)/%/select.json: $(OUT)/%/surface.obj $(OUT)/%/eigs.json $(OUT)/%/band.json $(OUT)/%/select.opts $(OUT)/%/align.opts
 	$(call ssq,select) $< $(OUT)/$*/eigs.json --max-candidates $(MAX_CANDIDATES) \
-	  --target-patches $$(jq .choice.target_patches $(OUT)/$*/band.json) \
+	  --target-patches $$(jq .choice.target_patches $(OUT)/$*/band.json) $(if $(ALIGN),--align $(ALIGN)) \
 	  --winner $(OUT)/$*/complex.json -o $(OUT)/$*/select.json
 # Best effort, as ssq-quadrangulate relaxes: the parameterization is written
 # even when merged arcs or folds are left, and quality.json says whether the

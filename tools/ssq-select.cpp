@@ -6,13 +6,14 @@
 #include "ssq/complex/complex.h"
 #include "ssq/io/file.h"
 #include "ssq/io/mesh_io.h"
+#include "ssq/io/value_list.h"
 #include "ssq/select/select_complex.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
 int main(int argc, char** argv) {
   using namespace ssq;
-  std::string mesh_path, eigs_path, output = "-", winner_path;
+  std::string mesh_path, eigs_path, output = "-", winner_path, align_field;
   std::vector<int> vectors;
   std::vector<double> align;
   std::optional<int> target_patches;
@@ -31,9 +32,14 @@ int main(int argc, char** argv) {
   app->add_option("--max-candidates", options.max_candidates, "Complexes relaxed when --target-patches is given")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app->add_option("--align", align, "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (Fig. 13)")
-      ->delimiter(',')
-      ->expected(3);
+  auto* align_option =
+      app->add_option("--align", align, "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (Fig. 13)")
+          ->delimiter(',')
+          ->expected(3);
+  app->add_option("--align-field", align_field,
+                  "Prefer eigenfunctions whose gradient follows these directions: a file of X Y Z per vertex (sign "
+                  "ignored; 0 0 0: no preference)")
+      ->excludes(align_option);
   app->add_option("--threads", options.threads, "Candidates evaluated in parallel (0: all cores)")->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
@@ -44,8 +50,9 @@ int main(int argc, char** argv) {
     if (!align.empty()) {
       const Eigen::Vector3d d(align[0], align[1], align[2]);
       if (!(d.norm() > 0)) throw UsageError("--align needs a non-zero direction");
-      options.align = d;
+      options.align = Eigen::MatrixX3d(d.transpose());
     }
+    if (!align_field.empty()) options.align = io::read_vector_file(align_field, mesh.num_vertices());
     log::Progress progress("select");
     const select::Selection selection = select::select_complex(mesh, eigs, io::display_name(eigs_path), options);
     const select::Candidate& best = selection.ranking.front();
@@ -54,7 +61,8 @@ int main(int argc, char** argv) {
     io::Json parameters = {{"vectors", vectors},
                            {"target_patches", target_patches ? io::Json(*target_patches) : io::Json()},
                            {"max_candidates", options.max_candidates},
-                           {"align", align}};
+                           {"align", align},
+                           {"align_field", align_field.empty() ? io::Json() : io::Json(io::display_name(align_field))}};
     io::Json document = io::document_header("select", 1, "ssq-select", parameters);
     document["mesh_fingerprint"] = eigs.mesh_fingerprint;
     document["eigs_file"] = io::display_name(eigs_path);

@@ -2,7 +2,8 @@
 # scripts/remesh.mk: one rule per stage with real file dependencies. A run
 # makes every mesh's quad mesh and quality report; a second run does
 # nothing; a new target reruns the band choice and what follows it, not the
-# coarse spectrum; a coarse tessellation is bisected first, as the driver does.
+# coarse spectrum; ALIGN reruns the selection on; a coarse tessellation is
+# bisected first, as the driver does.
 source "$(dirname "$0")/lib.sh"
 command -v make >/dev/null || { echo "skipped: no make"; exit 77; }
 
@@ -34,5 +35,13 @@ grep -q 'ssq-remesh out/ellipsoid/surface.obj' third.log || fail "a new target d
 ! grep -q 'ssq-eigs out/ellipsoid/coarse.L.mtx' third.log || fail "a new target reran the coarse spectrum"
 faces=$(grep -c '^f ' out/ellipsoid.quads.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 400) <= 0.15 * 400 else 1)" || fail "TARGET_FACES=400 gave $faces faces"
+
+# A direction reruns the selection and what follows it, not the spectra.
+run_make TARGET_FACES=400 ALIGN=1,0,0 > fourth.log 2>&1 || fail "make ALIGN=1,0,0 failed: $(tail -5 fourth.log)"
+grep -q 'ssq-select out/ellipsoid/surface.obj' fourth.log && grep -q -- '--align 1,0,0' fourth.log ||
+  fail "ALIGN did not rerun the selection"
+grep -q 'ssq-remesh out/ellipsoid/surface.obj' fourth.log || fail "ALIGN did not rerun the remesh"
+! grep -q 'ssq-eigs' fourth.log || fail "ALIGN reran a spectrum"
+jq -e '.winner.alignment > 0' out/ellipsoid/select.json >/dev/null || fail "ALIGN: no alignment measured"
 no_leftovers
 echo "makefile: ok"

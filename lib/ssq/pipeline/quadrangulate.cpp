@@ -92,6 +92,14 @@ std::string to_text(double x) {
   return s.str();
 }
 
+// The --align option of ssq-select and of a nested driver, when there is one.
+std::vector<std::string> align_arguments(const QuadrangulateOptions& options) {
+  if (options.align.empty()) return {};
+  std::string xyz;
+  for (double x : options.align) xyz += (xyz.empty() ? "" : ",") + to_text(x);
+  return {"--align", xyz};
+}
+
 // The extension of the quads' files, lower case: the output's own, .obj for stdout.
 std::string quads_extension(const std::string& output) {
   if (output == "-") return ".obj";
@@ -451,6 +459,8 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
                                           "--winner", run.file("complex.json"), "-o", run.file("select.json"),
                                           "--threads", std::to_string(options.threads)};
   select_args.insert(select_args.end(), candidates.begin(), candidates.end());
+  const std::vector<std::string> align = align_arguments(options);
+  select_args.insert(select_args.end(), align.begin(), align.end());
   run.stage("select the base complex", "ssq-select", select_args);
   const io::Json selection = io::read_document(run.file("select.json"), "select");
 
@@ -536,11 +546,15 @@ std::vector<std::string> forwarded_options(const QuadrangulateOptions& options) 
   const char* bisection = options.bisection == Bisection::Always  ? "always"
                           : options.bisection == Bisection::Never ? "never"
                                                                   : "auto";
-  return {"--density", std::to_string(options.preferred_density), "--smaller-layouts",
-          std::to_string(options.smaller_layouts), "--bisect", bisection, "--coarse-vertices",
-          std::to_string(options.coarse_vertices), "--max-band-pairs", std::to_string(options.max_band_pairs),
-          "--candidates", std::to_string(options.fine_pairs), "--stretch-rounds",
-          std::to_string(options.stretch_rounds), "--threads", std::to_string(options.threads)};
+  std::vector<std::string> forwarded = {
+      "--density", std::to_string(options.preferred_density), "--smaller-layouts",
+      std::to_string(options.smaller_layouts), "--bisect", bisection, "--coarse-vertices",
+      std::to_string(options.coarse_vertices), "--max-band-pairs", std::to_string(options.max_band_pairs),
+      "--candidates", std::to_string(options.fine_pairs), "--stretch-rounds",
+      std::to_string(options.stretch_rounds), "--threads", std::to_string(options.threads)};
+  const std::vector<std::string> align = align_arguments(options);
+  forwarded.insert(forwarded.end(), align.begin(), align.end());
+  return forwarded;
 }
 
 // With the default target, an invalid result is tried again at 2, 4, ...

@@ -45,6 +45,10 @@ struct QuadrangulateOptions {
   // first valid result taken (0: never).
   int larger_targets = 2;
   Bisection bisection = Bisection::Automatic;
+  // X, Y, Z for ssq-select --align (Fig. 13): the ranking prefers, among
+  // candidates near the best distortion, those whose gradient follows it, and
+  // candidates are tried in ranking order. Empty: none.
+  std::vector<double> align;
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
 };

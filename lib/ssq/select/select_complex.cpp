@@ -53,10 +53,40 @@ bool is_rotated_copy(const Work& a, const Work& b, double spacing) {
 
 }  // namespace
 
-double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, const Eigen::Vector3d& direction) {
+namespace {
+
+void require_direction_rows(const mesh::TriMesh& mesh, const Eigen::MatrixX3d& directions) {
+  if (directions.rows() != 1 && directions.rows() != mesh.num_vertices())
+    throw InputError("alignment field: " + std::to_string(directions.rows()) + " directions, but the mesh has " +
+                     std::to_string(mesh.num_vertices()) + " vertices");
+}
+
+// The wanted direction at triangle t (see gradient_alignment): unit, or zero
+// when none of its corners has one (or they cancel out).
+Eigen::Vector3d triangle_direction(const mesh::TriMesh& mesh, const Eigen::MatrixX3d& directions, int t) {
+  if (directions.rows() == 1) return directions.row(0).transpose().normalized();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), first = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d d = directions.row(mesh.F()(t, k)).transpose();
+    const double length = d.norm();
+    if (length == 0) continue;
+    Eigen::Vector3d unit = d / length;
+    if (count == 0) first = unit;
+    else if (unit.dot(first) < 0) unit = -unit;
+    sum += unit;
+    ++count;
+  }
+  return count > 0 ? Eigen::Vector3d(sum / count) : sum;
+}
+
+}  // namespace
+
+double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, const Eigen::MatrixX3d& directions) {
+  require_direction_rows(mesh, directions);
   double sum = 0, weight = 0;
-  const Eigen::Vector3d d = direction.normalized();
   for (int t = 0; t < mesh.num_faces(); ++t) {
+    const Eigen::Vector3d d = triangle_direction(mesh, directions, t);
     const Eigen::Vector3d a = mesh.position(mesh.F()(t, 0)), b = mesh.position(mesh.F()(t, 1)),
                           c = mesh.position(mesh.F()(t, 2));
     Eigen::Vector3d n = (b - a).cross(c - a);
@@ -80,6 +110,7 @@ double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, c
 Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
                          const SelectOptions& options) {
   const std::string fingerprint = mesh::fingerprint(mesh);
+  if (options.align) require_direction_rows(mesh, *options.align);
   std::vector<int> vectors = options.vectors;
   if (vectors.empty())
     for (int i = 0; i < eigs.eigenvalues.size(); ++i)

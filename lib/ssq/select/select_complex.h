@@ -18,7 +18,9 @@ struct SelectOptions {
   std::vector<int> vectors;            // candidate eigenvectors; empty: every one but a constant one
   std::optional<int> target_patches;   // when set, only the max_candidates complexes closest to it are relaxed
   int max_candidates = 8;
-  std::optional<Eigen::Vector3d> align;  // prefer gradients along this direction (Fig. 13)
+  // Prefer gradients along these directions (Fig. 13): one row for the whole
+  // surface, or one per vertex (see gradient_alignment).
+  std::optional<Eigen::MatrixX3d> align;
   // With align: candidates within this factor of the best distortion are ranked by alignment.
   double align_distortion_slack = 1.25;
   int threads = 0;                     // 0: all available cores
@@ -34,7 +36,7 @@ struct Candidate {
   bool relaxed = false;     // false: not among the complexes relaxed (see max_candidates) or failed
   double distortion = 0;    // mean parametric distortion after one relaxation step
   int flipped = 0;          // flipped triangles after that step
-  double alignment = 0;     // area-weighted mean |cos| between the gradient and `align` (1 = along it)
+  double alignment = 0;     // gradient_alignment with `align` (1 = along it), 0 without
   std::string failure;      // why building or relaxing failed, if it did
 };
 
@@ -48,9 +50,15 @@ struct Selection {
 Selection select_complex(const mesh::TriMesh& mesh, const spectral::EigenFile& eigs, const std::string& eigs_source,
                          const SelectOptions& options);
 
-// Area-weighted mean over triangles of |∇f · d_t| / (|∇f| |d_t|), d_t the
-// direction projected onto the triangle's plane, weighted by area · |d_t|.
-double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, const Eigen::Vector3d& direction);
+// Mean over triangles of |∇f · d_t| / (|∇f| |d_t|), weighted by area · |d_t|:
+// d_t is the wanted direction projected onto the triangle's plane, so a
+// triangle facing it counts little. `directions` has one row, the same unit
+// direction everywhere, or one per vertex, a line field: a triangle's d is
+// the mean of its corners' unit rows, each turned to agree with the first
+// (a row and its negative ask for the same quads), and zero rows (no
+// preference there) left out. Triangles without a direction do not count;
+// 0 when none has one.
+double gradient_alignment(const mesh::TriMesh& mesh, const Eigen::VectorXd& f, const Eigen::MatrixX3d& directions);
 
 io::Json to_json(const Candidate& candidate);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "morse/morse_fixtures.h"
 #include "remesh/remesh_relaxed.h"
@@ -11,6 +12,7 @@
 #include "ssq/morse/morse_smale.h"
 #include "ssq/quality/quad_quality.h"
 #include "ssq/select/select_complex.h"
+#include "ssq/util/errors.h"
 
 using namespace ssq;
 
@@ -123,4 +125,101 @@ TEST_CASE("on a torus of revolution, rotated copies do not crowd out the well-sh
   REQUIRE(report.valid());
   REQUIRE(report.extraordinary_vertices == 0);
   CHECK(report.angle_sigma < 10);
+}
+
+TEST_CASE("gradient alignment: a linear function's gradient follows its direction exactly", "[select]") {
+  // f = z restricted to the vertices interpolates z exactly on each flat
+  // triangle: its gradient there is e_z projected onto the triangle's plane,
+  // the very direction alignment compares it with.
+  const mesh::TriMesh sphere = mesh::make_icosphere(3);
+  const Eigen::VectorXd z = sphere.V().col(2);
+  const Eigen::MatrixX3d up = Eigen::RowVector3d(0, 0, 1);
+  REQUIRE(select::gradient_alignment(sphere, z, up) == Approx(1).epsilon(1e-12));
+
+  // Per vertex: the same direction everywhere gives the same figure, and a
+  // line field's signs do not matter.
+  Eigen::MatrixX3d field = up.replicate(sphere.num_vertices(), 1);
+  REQUIRE(select::gradient_alignment(sphere, z, field) == Approx(1).epsilon(1e-12));
+  for (int v = 0; v < field.rows(); v += 3) field.row(v) *= -2.5;
+  REQUIRE(select::gradient_alignment(sphere, z, field) == Approx(1).epsilon(1e-12));
+
+  // Round the z axis (parallels), across the gradient (meridians): nearly 0.
+  Eigen::MatrixX3d parallels(sphere.num_vertices(), 3);
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    parallels.row(v) = Eigen::RowVector3d(-sphere.V()(v, 1), sphere.V()(v, 0), 0);
+  const double across = select::gradient_alignment(sphere, z, parallels);
+  CHECK(across < 0.05);
+
+  // A direction field with no preference anywhere counts nothing; one of the wrong size is refused.
+  REQUIRE(select::gradient_alignment(sphere, z, Eigen::MatrixX3d::Zero(sphere.num_vertices(), 3)) == 0);
+  REQUIRE_THROWS_AS(select::gradient_alignment(sphere, z, Eigen::MatrixX3d::Zero(5, 3)), InputError);
+
+  // f = x against e_x equally, and against e_z about as an isotropic surface
+  // predicts: the mean |cos| of two tangent directions is not 1.
+  const Eigen::VectorXd x = sphere.V().col(0);
+  REQUIRE(select::gradient_alignment(sphere, x, Eigen::RowVector3d(1, 0, 0)) == Approx(1).epsilon(1e-12));
+  const double oblique = select::gradient_alignment(sphere, x, up);
+  CHECK(oblique > 0.1);
+  CHECK(oblique < 0.9);
+}
+
+TEST_CASE("with a direction, the ranking prefers the aligned among candidates near the best distortion", "[select]") {
+  mesh::TriMesh sphere = mesh::make_icosphere(3);
+  mesh::Vertices V = sphere.V();
+  V.col(0) *= 2.0;
+  V.col(1) *= 0.9;
+  const mesh::TriMesh ellipsoid(V, sphere.F());
+  const spectral::EigenFile eigs = test::smallest_eigen_file(ellipsoid, 16);
+  select::SelectOptions plain;
+  for (int i = 4; i < 16; ++i) plain.vectors.push_back(i);
+  plain.threads = 2;
+  const select::Candidate unaligned_winner = select::select_complex(ellipsoid, eigs, "ellipsoid eigs", plain).ranking.front();
+  auto valence_two = [&](const select::Candidate& c) {
+    const complex::Complex primal = morse::morse_smale_complex(ellipsoid, test::column(eigs.vectors, c.vector));
+    return has_valence_two_node(c.kind == complex::ComplexKind::Dual ? complex::quasi_dual_complex(ellipsoid, primal)
+                                                                      : primal);
+  };
+
+  for (const Eigen::RowVector3d& direction : {Eigen::RowVector3d(1, 0, 0), Eigen::RowVector3d(0, 0, 1)}) {
+    INFO("direction " << direction);
+    select::SelectOptions aligned = plain;
+    aligned.align = Eigen::MatrixX3d(direction);
+    const select::Selection selection = select::select_complex(ellipsoid, eigs, "ellipsoid eigs", aligned);
+    double best = std::numeric_limits<double>::infinity();
+    for (const select::Candidate& c : selection.ranking)
+      if (c.relaxed) best = std::min(best, c.distortion);
+    // Relaxed complexes free of valence-2 nodes first (as without a
+    // direction); within each group, those within the slack of the best
+    // distortion first, by alignment, then the others by distortion.
+    bool seen_valence_two = false, seen_outside = false;
+    double last_alignment = 2;
+    int near = 0;
+    for (const select::Candidate& c : selection.ranking) {
+      REQUIRE(c.alignment >= 0);
+      REQUIRE(c.alignment <= 1);
+      if (!c.relaxed) continue;
+      INFO("vector " << c.vector << (c.kind == complex::ComplexKind::Dual ? " dual" : " primal"));
+      const bool low = valence_two(c);
+      REQUIRE((!seen_valence_two || low));
+      if (low != seen_valence_two) seen_outside = false, last_alignment = 2;
+      seen_valence_two = seen_valence_two || low;
+      const bool inside = c.distortion <= aligned.align_distortion_slack * best;
+      REQUIRE((inside ? !seen_outside : true));
+      if (!inside) {
+        seen_outside = true;
+        continue;
+      }
+      REQUIRE(c.alignment <= last_alignment);
+      last_alignment = c.alignment;
+      ++near;
+    }
+    REQUIRE(near >= 2);  // the direction had a choice to make
+    // The least distorted complex (the winner without a direction) is near,
+    // so the winner follows the direction at least as well.
+    if (unaligned_winner.distortion == best && !valence_two(unaligned_winner)) {
+      const double followed = select::gradient_alignment(
+          ellipsoid, Eigen::VectorXd(eigs.vectors.col(unaligned_winner.vector)), *aligned.align);
+      REQUIRE(selection.ranking.front().alignment >= followed);
+    }
+  }
 }
