@@ -242,8 +242,12 @@ struct Attempt {
   // weighs more than closeness (a genus-8 surface: 0.48 % away at 25.3°, faired
   // to 17.5°, or 0.74 % at 16.3°, faired to 5.4°).
   bool settled() const { return angle_sigma <= kSettledAngleSigma; }
-  // Good enough to stop trying the others.
-  bool final() const { return failed_checks == 0 && faithful() && on_target && settled(); }
+  // Good enough to stop trying the others. With a direction to follow
+  // (--align), candidates come best aligned first and nearness is enough:
+  // the user trades closeness within kAcceptableHausdorff for the direction.
+  bool final(bool aligning) const {
+    return failed_checks == 0 && (aligning ? near() : faithful()) && on_target && settled();
+  }
   // Good enough not to try layouts of smaller patches.
   bool acceptable() const { return failed_checks == 0 && near() && on_target; }
   bool better_than(const Attempt& other) const {
@@ -485,7 +489,8 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
                                  options.threads};
   const std::size_t batch = util::thread_count(options.threads);
   std::optional<Attempt>& best = layout.best;
-  for (std::size_t first = 0; first < relaxed.size() && !(best && best->final()); first += batch) {
+  const bool aligning = !options.align.empty();
+  for (std::size_t first = 0; first < relaxed.size() && !(best && best->final(aligning)); first += batch) {
     const std::size_t count = std::min(batch, relaxed.size() - first);
     std::vector<CandidateRun> runs(count);
     std::vector<std::thread> workers;
@@ -497,7 +502,7 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
     for (auto& w : workers) w.join();
     for (const CandidateRun& c : runs) {
       for (const StageRun& stage : c.stages) run.record(stage);
-      if (best && best->final()) continue;  // later ones of the batch ran, but the choice is made
+      if (best && best->final(aligning)) continue;  // later ones of the batch ran, but the choice is made
       if (c.error) std::rethrow_exception(c.error);
       ++layout.tried;
       if (c.attempt && (!best || c.attempt->better_than(*best))) best = c.attempt;

@@ -46,8 +46,10 @@ struct QuadrangulateOptions {
   int larger_targets = 2;
   Bisection bisection = Bisection::Automatic;
   // X, Y, Z for ssq-select --align (Fig. 13): the ranking prefers, among
-  // candidates near the best distortion, those whose gradient follows it, and
-  // candidates are tried in ranking order. Empty: none.
+  // candidates near the best distortion, those whose gradient follows it;
+  // candidates are tried in ranking order and the first valid one within
+  // kAcceptableHausdorff (not kFaithfulHausdorff), on target and settled is
+  // taken. Empty: none.
   std::vector<double> align;
   bool require_valid = false;          // fail (writing nothing) unless some candidate gives a valid quad mesh
   bool quiet = false;
