@@ -51,10 +51,6 @@ bool is_rotated_copy(const Work& a, const Work& b, double spacing) {
          std::abs(a.candidate.eigenvalue - b.candidate.eigenvalue) <= kRepeatedEigenvalue * spacing;
 }
 
-}  // namespace
-
-namespace {
-
 void require_direction_rows(const mesh::TriMesh& mesh, const Eigen::MatrixX3d& directions) {
   if (directions.rows() != 1 && directions.rows() != mesh.num_vertices())
     throw InputError("alignment field: " + std::to_string(directions.rows()) + " directions, but the mesh has " +
