@@ -24,20 +24,31 @@ bool has_valence_two_node(const complex::Complex& c) {
   return false;
 }
 
+// An icosphere with distinct axes: no degenerate eigenspaces, so the
+// candidates do not depend on the BLAS.
+mesh::TriMesh ellipsoid_of_axes(double x, double y, double z) {
+  const mesh::TriMesh sphere = mesh::make_icosphere(3);
+  mesh::Vertices V = sphere.V();
+  V.col(0) *= x;
+  V.col(1) *= y;
+  V.col(2) *= z;
+  return mesh::TriMesh(V, sphere.F());
+}
+
+// Eigenvectors 4 to 15: from the second harmonics on, all have saddles.
+select::SelectOptions second_harmonics_on() {
+  select::SelectOptions options;
+  for (int i = 4; i < 16; ++i) options.vectors.push_back(i);
+  options.threads = 2;
+  return options;
+}
+
 }  // namespace
 
 TEST_CASE("complexes with a valence-2 node rank after every other relaxed one", "[select]") {
-  // Distinct axes: no degenerate eigenspaces, so the candidates do not depend on the BLAS.
-  mesh::TriMesh sphere = mesh::make_icosphere(3);
-  mesh::Vertices V = sphere.V();
-  V.col(1) *= 0.9;
-  V.col(2) *= 0.8;
-  const mesh::TriMesh ellipsoid(V, sphere.F());
+  const mesh::TriMesh ellipsoid = ellipsoid_of_axes(1.0, 0.9, 0.8);
   const spectral::EigenFile eigs = test::smallest_eigen_file(ellipsoid, 16);
-
-  select::SelectOptions options;
-  for (int i = 4; i < 16; ++i) options.vectors.push_back(i);  // from the second harmonics on: all have saddles
-  options.threads = 2;
+  const select::SelectOptions options = second_harmonics_on();
   const select::Selection selection = select::select_complex(ellipsoid, eigs, "ellipsoid eigs", options);
 
   int with_valence_two = 0, without = 0;
@@ -164,15 +175,9 @@ TEST_CASE("gradient alignment: a linear function's gradient follows its directio
 }
 
 TEST_CASE("with a direction, the ranking prefers the aligned among candidates near the best distortion", "[select]") {
-  mesh::TriMesh sphere = mesh::make_icosphere(3);
-  mesh::Vertices V = sphere.V();
-  V.col(0) *= 2.0;
-  V.col(1) *= 0.9;
-  const mesh::TriMesh ellipsoid(V, sphere.F());
+  const mesh::TriMesh ellipsoid = ellipsoid_of_axes(2.0, 0.9, 1.0);
   const spectral::EigenFile eigs = test::smallest_eigen_file(ellipsoid, 16);
-  select::SelectOptions plain;
-  for (int i = 4; i < 16; ++i) plain.vectors.push_back(i);
-  plain.threads = 2;
+  const select::SelectOptions plain = second_harmonics_on();
   const select::Candidate unaligned_winner = select::select_complex(ellipsoid, eigs, "ellipsoid eigs", plain).ranking.front();
   auto valence_two = [&](const select::Candidate& c) {
     const complex::Complex primal = morse::morse_smale_complex(ellipsoid, test::column(eigs.vectors, c.vector));
