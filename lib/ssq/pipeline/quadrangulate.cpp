@@ -471,7 +471,7 @@ Layout search_layout(Runner& run, const QuadrangulateOptions& options, const std
   // The winner's relaxation may still leave defects (merged paths, a fold):
   // each relaxed candidate of the ranking in turn, rebuilt as ssq-select built
   // it, is relaxed (best effort), remeshed into the work folder and measured;
-  // the first valid quad mesh within 0.5 % Hausdorff distance of the input,
+  // the first valid quad mesh within 0.5 % (with --align, 2 %) Hausdorff distance of the input,
   // ±15 % of the face target and 25° of angle σ (before fairing) wins, else
   // the one failing fewest checks, within 2 % if any, on target if any,
   // within 25° of angle σ if any, closest by steps (Attempt::remoteness), from a bijective
