@@ -8,7 +8,8 @@
 # wound round a thin torus's tube does not end the search nor, on a genus-8
 # surface, win over farther grids that are not wound; an inside-out input is
 # warned about and its quads keep its orientation; quiet, the stages' stderr
-# is kept in the work folder and passed on only when a stage stops the run.
+# is kept in the work folder and passed on only when a stage stops the run;
+# with --align the first good candidate of the ranking is taken.
 source "$(dirname "$0")/lib.sh"
 
 make_ellipsoid ellipsoid.obj
@@ -163,6 +164,18 @@ jq -e '.valid and .angles.sigma <= 10' genus8work/quality.json >/dev/null ||
   fail "genus 8: $(jq -c '[.valid, .angles.sigma, .distance.hausdorff_relative]' genus8work/quality.json)"
 python3 "$SSQ_SOURCE/tests/cli/driver_choice.py" genus8work >/dev/null || fail "the choice among genus 8's candidates"
 echo "genus 8: angle sigma $(jq .angles.sigma genus8work/quality.json)"
+# --align: candidates in the ranking's order, the first valid one within
+# 2 %, on target and settled taken (tests/cli/align_choice.py). On fandisk
+# the least distorted candidate is not the one following y best, and none is
+# within 0.5 %: without the trade of closeness for the direction, all 8 ran
+# and the nearest was taken, whatever the direction.
+ssq-quadrangulate -q ellipsoid.obj -o ellipsoid-z.obj --align 0,0,1 --keep alignz
+python3 "$SSQ_SOURCE/tests/cli/align_choice.py" alignz >/dev/null || fail "the aligned choice along z"
+if [ -d "${SSQ_SHARED:-}/meshes" ]; then
+  ssq-quadrangulate -q "$SSQ_SHARED/meshes/fandisk.obj" -o fandisk-y.obj --align 0,1,0 --keep aligny
+  python3 "$SSQ_SOURCE/tests/cli/align_choice.py" aligny >/dev/null || fail "the aligned choice on fandisk"
+  echo "fandisk along y: alignment $(python3 "$SSQ_SOURCE/tests/cli/align_choice.py" aligny)"
+fi
 # commands.sh reproduces the result.
 cp quads600.obj first.obj
 sh work600/commands.sh 2>/dev/null || fail "work600/commands.sh failed"

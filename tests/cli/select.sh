@@ -3,7 +3,8 @@
 # and --align-field FILE (a direction per vertex) rank alike for the same
 # direction, a line field's signs do not matter, bad fields are refused with
 # exit 65 (usage errors 2) and nothing written; the driver hands --align on
-# and takes the first good candidate of the ranking (align_choice.py).
+# and takes the first good candidate of the ranking (align_choice.py; more
+# of the driver's --align in quadrangulate.sh, left out of the sanitizer run).
 source "$(dirname "$0")/lib.sh"
 py=/usr/bin/python3
 
@@ -63,15 +64,6 @@ PY
 ssq-quality -q ellipsoid.obj quads.obj --require-valid >/dev/null || fail "aligned result not valid"
 # Candidates are tried in the ranking's order: the first good enough is taken.
 "$py" "$SSQ_SOURCE/tests/cli/align_choice.py" W >/dev/null || fail "the aligned choice along x"
-ssq-quadrangulate -q ellipsoid.obj -o quads-z.obj --align 0,0,1 --keep Z
-"$py" "$SSQ_SOURCE/tests/cli/align_choice.py" Z >/dev/null || fail "the aligned choice along z"
-# On fandisk the least distorted candidate is not the one following y
-# best; without the trade of closeness for the direction, all 8 ran and the
-# nearest (not the first good) was taken.
-if [ -d "${SSQ_SHARED:-}/meshes" ]; then
-  ssq-quadrangulate -q "$SSQ_SHARED/meshes/fandisk.obj" -o fandisk.obj --align 0,1,0 --keep F
-  "$py" "$SSQ_SOURCE/tests/cli/align_choice.py" F >/dev/null || fail "the aligned choice on fandisk"
-fi
 expect_status 2 ssq-quadrangulate -q ellipsoid.obj -o zero.obj --align 0,0,0
 [ ! -e zero.obj ] || fail "a refused run wrote its output"
 echo "select: ok"
