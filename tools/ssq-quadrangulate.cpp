@@ -1,5 +1,4 @@
 // ssq-quadrangulate: the whole pipeline, each stage as its own executable.
-#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -7,7 +6,6 @@
 #include "cli.h"
 #include "ssq/pipeline/process.h"
 #include "ssq/pipeline/quadrangulate.h"
-#include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
 int main(int argc, char** argv) {
@@ -63,10 +61,8 @@ int main(int argc, char** argv) {
                   "charts only, as in the paper")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
-  app->add_option("--align", options.align,
-                  "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (ssq-select --align, Fig. 13)")
-      ->delimiter(',')
-      ->expected(3);
+  cli::add_direction(*app, "--align", options.align,
+                     "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (ssq-select --align, Fig. 13)");
   app->add_option("--candidates", options.fine_pairs, "Eigenpairs near the chosen band to consider (§5.4)")
       ->check(CLI::Range(1, 200))
       ->capture_default_str();
@@ -76,8 +72,6 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return cli::run(*app, argc, argv, [&] {
-    if (!options.align.empty() && !(std::abs(options.align[0]) + std::abs(options.align[1]) + std::abs(options.align[2]) > 0))
-      throw UsageError("--align needs a non-zero direction");
     options.target_faces = target_faces;
     options.target_vertices = target_vertices;
     options.bisection = bisections.at(bisection);

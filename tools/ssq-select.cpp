@@ -8,7 +8,6 @@
 #include "ssq/io/mesh_io.h"
 #include "ssq/io/value_list.h"
 #include "ssq/select/select_complex.h"
-#include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
 int main(int argc, char** argv) {
@@ -33,9 +32,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   auto* align_option =
-      app->add_option("--align", align, "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (Fig. 13)")
-          ->delimiter(',')
-          ->expected(3);
+      cli::add_direction(*app, "--align", align, "Prefer eigenfunctions whose gradient follows this direction X,Y,Z (Fig. 13)");
   app->add_option("--align-field", align_field,
                   "Prefer eigenfunctions whose gradient follows these directions: a file of X Y Z per vertex (sign "
                   "ignored; 0 0 0: no preference)")
@@ -47,11 +44,7 @@ int main(int argc, char** argv) {
     const spectral::EigenFile eigs = spectral::read_eigen_file(eigs_path);
     options.vectors = vectors;
     options.target_patches = target_patches;
-    if (!align.empty()) {
-      const Eigen::Vector3d d(align[0], align[1], align[2]);
-      if (!(d.norm() > 0)) throw UsageError("--align needs a non-zero direction");
-      options.align = Eigen::MatrixX3d(d.transpose());
-    }
+    if (!align.empty()) options.align = Eigen::RowVector3d(align[0], align[1], align[2]);
     if (!align_field.empty()) options.align = io::read_vector_file(align_field, mesh.num_vertices());
     log::Progress progress("select");
     const select::Selection selection = select::select_complex(mesh, eigs, io::display_name(eigs_path), options);

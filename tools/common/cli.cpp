@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <cmath>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -27,6 +28,7 @@ std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& d
 namespace {
 
 std::vector<const CLI::Option*> g_outputs;  // the options output() marked, of the one app a tool runs
+std::vector<std::pair<std::string, const std::vector<double>*>> g_directions;  // what add_direction() added
 
 // Freed memory stays in the heap for the next allocation instead of going
 // back to the system. ssq-relax factorizes a matrix of the same size every
@@ -49,6 +51,11 @@ CLI::Option* output(CLI::Option* option) {
   return option;
 }
 
+CLI::Option* add_direction(CLI::App& app, const std::string& name, std::vector<double>& xyz, const std::string& help) {
+  g_directions.emplace_back(name, &xyz);
+  return app.add_option(name, xyz, help)->delimiter(',')->expected(3);
+}
+
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   io::install_cleanup_signal_handlers();
   keep_freed_memory();
@@ -69,6 +76,12 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     for (const CLI::Option* option : g_outputs) {
       const std::string path = option->count() > 0 ? option->as<std::string>() : option->get_default_str();
       if (!path.empty()) io::require_writable_folder(path);
+    }
+    for (const auto& [name, xyz] : g_directions) {
+      if (xyz->empty()) continue;
+      double length = 0;
+      for (double x : *xyz) length += x * x;
+      if (!(length > 0) || !std::isfinite(length)) throw UsageError(name + " needs a non-zero direction");
     }
     body();
     return kExitOk;

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ssq::cli {
 
@@ -15,6 +16,11 @@ std::unique_ptr<CLI::App> make_app(const std::string& name, const std::string& d
 // parsing, run() refuses a path whose folder is missing or not writable
 // (status 74) before body() starts, instead of when the result is ready.
 CLI::Option* output(CLI::Option* option);
+
+// Adds an option `name` reading a direction X,Y,Z (three comma-separated
+// numbers) into `xyz`; after parsing, run() refuses (status 2) one that is
+// zero or not finite, before body() starts.
+CLI::Option* add_direction(CLI::App& app, const std::string& name, std::vector<double>& xyz, const std::string& help);
 
 // Parses argv, then runs body(). Exit status: 0 on success (also for --help and
 // --version), 2 for usage errors, and the status of the ssq::Error thrown
