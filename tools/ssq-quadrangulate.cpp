@@ -1,4 +1,5 @@
 // ssq-quadrangulate: the whole pipeline, each stage as its own executable.
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
@@ -83,12 +84,15 @@ int main(int argc, char** argv) {
     for (const auto& s : report.stages) total += s.wall_seconds;
     if (!report.valid) {
       std::string reasons;
-      for (const auto& f : report.failures) reasons += (reasons.empty() ? "" : "; ") + f;
+      for (const auto& failure : report.failures) reasons += (reasons.empty() ? "" : "; ") + failure;
       log::warning(options.output + ": the quad mesh is not valid (" + reasons + "); see ssq-quality(1)");
     }
-    progress.done(options.output + " written (" + (report.valid ? "valid" : "not valid") + "); " +
-                  std::to_string(report.stages.size()) + " stages in " +
-                  std::to_string(total) + " s" +
+    if (const std::optional<std::string> far = pipeline::distance_warning(report.figures))
+      log::warning(options.output + ": " + *far);
+    char time[64];
+    std::snprintf(time, sizeof time, "%zu stages, %.1f s of stage time", report.stages.size(), total);
+    progress.done(options.output + " written (" + (report.valid ? "valid" : "not valid") + "): " +
+                  pipeline::describe(report.figures) + "; " + time +
                   (options.keep_folder.empty() ? "" : "; work files in " + report.work_folder));
   });
 }

@@ -119,8 +119,32 @@ faces=$(grep -c '^f ' capped.obj)
 python3 -c "import sys; sys.exit(0 if abs($faces - 9000) <= 0.15 * 9000 else 1)" || fail "--max-band-pairs 81 gave $faces faces"
 echo "target 9000 within 81 pairs: band $(jq -c '[.choice.index, .choice.eigenvalue]' cappedwork/band.json), sought at $sigma, widened band $(jq .choice.eigenvalue finework/band.json), $faces faces"
 # The last line says the result is valid; a driver that is not told --quiet says so.
-ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 2>driver.err || fail "ssq-quadrangulate failed"
+# It gives the figures of quality.json (also in pipeline.json's result), and
+# warns, naming where, exactly when the quads are more than 2 % of the
+# diagonal from the input: not on the ellipsoid, but on a sphere with one
+# vertex pulled out into a spike of six needles, at 300 quads.
+ssq-quadrangulate ellipsoid.obj -o again.obj --target-faces 600 --keep againwork 2>driver.err || fail "ssq-quadrangulate failed"
 tail -1 driver.err | grep -q "again.obj written (valid)" || fail "last line: $(tail -1 driver.err)"
+ssq-generate -q sphere --subdivisions 3 -o sphere642.obj
+awk '/^v / && !pulled { print "v", 2.5 * $2, 2.5 * $3, 2.5 * $4; pulled = 1; next } { print }' sphere642.obj >spike.obj
+ssq-quadrangulate spike.obj -o spike.quads.obj --target-faces 300 --keep spikework 2>spike.err ||
+  fail "ssq-quadrangulate on the spike failed"
+for run in again:againwork:driver.err spike:spikework:spike.err; do
+  IFS=: read -r name work log <<EOF_RUN
+$run
+EOF_RUN
+  jq -e --slurpfile q "$work/quality.json" '.result.quads == $q[0].quad.faces and
+      .result.extraordinary_vertices == $q[0].valence.extraordinary and
+      .result.hausdorff_relative == $q[0].distance.hausdorff_relative and .result.angle_sigma == $q[0].angles.sigma' \
+    "$work/pipeline.json" >/dev/null || fail "$name: pipeline.json result $(jq -c .result "$work/pipeline.json")"
+  expected=$(jq -r '"\(.quad.faces) quads, \(.valence.extraordinary) extraordinary vertices, angle sigma \(.angles.sigma * 100 | round / 100)"' "$work/quality.json")
+  tail -1 "$log" | grep -q "$name.*obj written (valid): $expected" || fail "$name: last line $(tail -1 "$log"), not $expected"
+  far=$(jq '.result.hausdorff_relative > 0.02' "$work/pipeline.json")
+  warned=$(grep -q "the quads are up to .* % of the bounding-box diagonal from the input, at (" "$log" && echo true || echo false)
+  [ "$far" = "$warned" ] || fail "$name: $(jq .result.hausdorff_relative "$work/pipeline.json") of the diagonal, warned: $warned"
+  echo "$name: $(tail -1 "$log" | sed 's/.*written/written/')"
+done
+grep -q "spike.quads.obj: the quads are up to" spike.err || fail "the spike's result, $(jq .result.hausdorff_relative spikework/pipeline.json) of the diagonal, did not warn"
 # The bundled mesh, simplified to 800 vertices to keep the sanitizer run short:
 # the output is the least defective candidate, pipeline.json says whether it
 # is valid, and --require-valid writes it exactly when it is.

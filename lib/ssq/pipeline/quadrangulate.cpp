@@ -535,6 +535,21 @@ io::Json measure_result(Runner& run, const QuadrangulateOptions& options, const 
   return quality;
 }
 
+ResultFigures result_figures(const io::Json& quality) {
+  ResultFigures f;
+  f.quads = quality["quad"]["faces"].get<long>();
+  f.vertices = quality["quad"]["vertices"].get<long>();
+  f.extraordinary = quality["valence"]["extraordinary"].get<long>();
+  f.angle_sigma = quality["angles"]["sigma"].get<double>();
+  const io::Json& distance = quality["distance"];
+  f.hausdorff = distance["hausdorff_relative"].get<double>();
+  const io::Json& side = distance["input_to_quad"]["max"].get<double>() >= distance["quad_to_input"]["max"].get<double>()
+                             ? distance["input_to_quad"]
+                             : distance["quad_to_input"];
+  f.farthest = side["farthest"].get<std::array<double, 3>>();
+  return f;
+}
+
 // The measured result copied to the output; with --require-valid an invalid
 // one is refused, `refusal` followed by the first failed check.
 void deliver(Runner& run, const QuadrangulateOptions& options, const Result& result,
@@ -919,6 +934,24 @@ void warn_if_inside_out(const mesh::TriMesh& mesh, const std::string& source) {
 
 }  // namespace
 
+std::string describe(const ResultFigures& f) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%ld quads, %ld extraordinary vertices, angle sigma %.2f degrees, Hausdorff %.3f %% of the diagonal",
+                f.quads, f.extraordinary, f.angle_sigma, 100 * f.hausdorff);
+  return line;
+}
+
+std::optional<std::string> distance_warning(const ResultFigures& f) {
+  if (f.hausdorff <= kAcceptableHausdorff) return std::nullopt;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "the quads are up to %.2f %% of the bounding-box diagonal from the input, at (%.6g, %.6g, %.6g): a "
+                "part thinner than the quads, or squeezed by the charts, is cut short there",
+                100 * f.hausdorff, f.farthest[0], f.farthest[1], f.farthest[2]);
+  return std::string(line);
+}
+
 int default_target_faces(int input_vertices) {
   return std::max(kLeastSamplingFaces, static_cast<int>(std::lround(0.6 * input_vertices)));
 }
@@ -987,6 +1020,7 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     if (std::optional<Result> raised = larger_target(run, options, input, result, quality, report))
       result = std::move(*raised);
   deliver(run, options, result, report);
+  report.figures = result_figures(io::read_document(run.file("quality.json"), "quality"));
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
   io::write_document(run.file("pipeline.json"), to_json(report));
@@ -1010,6 +1044,13 @@ io::Json to_json(const QuadrangulateReport& report) {
   document["work_folder"] = report.work_folder;
   document["valid"] = report.valid;
   document["failures"] = report.failures;
+  const ResultFigures& f = report.figures;
+  document["result"] = {{"quads", f.quads},
+                        {"vertices", f.vertices},
+                        {"extraordinary_vertices", f.extraordinary},
+                        {"angle_sigma", f.angle_sigma},
+                        {"hausdorff_relative", f.hausdorff},
+                        {"farthest", f.farthest}};
   if (!report.components.is_null()) document["components"] = report.components;
   return document;
 }

@@ -6,6 +6,7 @@
 // eigenvalue on the full mesh (Eq. 4), primal and quasi-dual complexes ranked
 // by parametric distortion after one relaxation step (§5.4), full relaxation,
 // then remeshing at the density that meets the target size (§5.3).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,24 @@ struct StageRecord {
   long peak_memory_kb = 0;
 };
 
+// The delivered quad mesh as ssq-quality measured it, for the closing line
+// and pipeline.json: what a batch log should show without opening quality.json.
+struct ResultFigures {
+  long quads = 0, vertices = 0, extraordinary = 0;
+  double angle_sigma = 0;  // degrees, of the quads' corner angles
+  double hausdorff = 0;    // two-sided, relative to the input's bounding-box diagonal
+  std::array<double, 3> farthest{};  // where that distance is reached (on the input or on the quads)
+};
+
+// "1872 quads, 10 extraordinary vertices, angle sigma 6.56 degrees, Hausdorff
+// 1.373 % of the diagonal".
+std::string describe(const ResultFigures& figures);
+
+// When the quads are farther from the input than the driver accepts of a
+// candidate if it can choose (2 % of the diagonal), where: a protrusion cut
+// short is worth a warning. None otherwise.
+std::optional<std::string> distance_warning(const ResultFigures& figures);
+
 struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
@@ -80,6 +99,7 @@ struct QuadrangulateReport {
   bool stretched = false;             // the output comes from stretch-minimizing charts of the choice
   bool valid = false;                 // ssq-quality's verdict on the output
   std::vector<std::string> failures;  // its reasons when not valid
+  ResultFigures figures;              // of the output
 };
 
 // A stage that exited non-zero: its status becomes the driver's.
