@@ -1,6 +1,4 @@
 // ssq-eigs: Laplacian (and mass) matrices → a few eigenpairs, §3.1–3.2.
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,9 +10,10 @@
 #include "ssq/io/matrix_market.h"
 #include "ssq/io/mesh_io.h"
 #include "ssq/mesh/fingerprint.h"
-#include "ssq/render/colormap.h"
+#include "ssq/render/field_ply.h"
 #include "ssq/spectral/eigen_file.h"
 #include "ssq/spectral/eigs.h"
+#include "ssq/spectral/laplacian_input.h"
 #include "ssq/util/errors.h"
 #include "ssq/util/log.h"
 
@@ -27,40 +26,6 @@ std::string seconds(std::chrono::steady_clock::time_point start) {
   std::snprintf(text, sizeof text, "%.3f",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return text;
-}
-
-std::string metadata_value(const io::MatrixFile& file, const std::string& key) {
-  auto it = file.metadata.find(key);
-  return it == file.metadata.end() ? "" : it->second;
-}
-
-// A "symmetric" Matrix Market file stores one triangle, so only "general" ones need checking.
-bool declared_symmetric(const std::string& bytes) {
-  std::string banner = bytes.substr(0, bytes.find('\n'));
-  std::transform(banner.begin(), banner.end(), banner.begin(), [](unsigned char c) { return std::tolower(c); });
-  return banner.find(" symmetric") != std::string::npos;
-}
-
-// Symmetric up to rounding: the files of ssq-laplace are symmetric by
-// construction, but a "general" file from elsewhere may not be.
-void require_symmetric(const io::SparseMatrix& A, const std::string& name) {
-  const io::SparseMatrix difference = A - io::SparseMatrix(A.transpose());
-  double largest = 0, asymmetry = 0;
-  for (int c = 0; c < A.outerSize(); ++c)
-    for (io::SparseMatrix::InnerIterator it(A, c); it; ++it) largest = std::max(largest, std::abs(it.value()));
-  for (int c = 0; c < difference.outerSize(); ++c)
-    for (io::SparseMatrix::InnerIterator it(difference, c); it; ++it)
-      asymmetry = std::max(asymmetry, std::abs(it.value()));
-  if (asymmetry > 1e-12 * largest)
-    throw InputError(name + ": matrix is not symmetric (largest |A - A^T| entry " + std::to_string(asymmetry) +
-                     " against largest |A| entry " + std::to_string(largest) + ")");
-}
-
-void require_square(const io::SparseMatrix& A, const std::string& name) {
-  if (A.rows() != A.cols())
-    throw InputError(name + ": matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
-                     ", not square");
-  if (A.rows() < 2) throw InputError(name + ": matrix is " + std::to_string(A.rows()) + " x " + std::to_string(A.rows()) + "; a Laplacian needs at least 2 vertices");
 }
 
 // The %ssq metadata of an input matrix. Its file name is left out so that the
@@ -93,20 +58,6 @@ mesh::TriMesh load_export_mesh(const std::string& mesh_path, const std::string& 
     throw InputError(io::display_name(mesh_path) + ": has " + std::to_string(mesh.num_vertices()) + " vertices but " +
                      l_name + " has " + std::to_string(n) + " rows");
   return mesh;
-}
-
-// Eigenvector `index` as PLY vertex quality and a diverging colour
-// (blue = most negative, red = most positive, white = 0).
-std::string format_eigenvector_ply(const mesh::TriMesh& mesh, const Eigen::VectorXd& values) {
-  io::MeshAttributes attributes;
-  const double extent = std::max(values.cwiseAbs().maxCoeff(), 1e-300);
-  auto byte = [](float x) { return static_cast<unsigned char>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255)); };
-  for (Eigen::Index v = 0; v < values.size(); ++v) {
-    attributes.vertex_scalar.push_back(values(v));
-    const render::Color c = render::diverging(0.5 + 0.5 * values(v) / extent);
-    attributes.vertex_color.push_back({byte(c.r), byte(c.g), byte(c.b)});
-  }
-  return io::format_ply(io::to_soup(mesh), attributes);
 }
 
 }  // namespace
@@ -187,7 +138,7 @@ int main(int argc, char** argv) {
                 seconds(start) + " s");
       const mesh::TriMesh mesh = load_export_mesh(export_mesh, eigs.mesh_fingerprint, static_cast<int>(eigs.vectors.rows()), l_name);
       const std::string ply =
-          format_eigenvector_ply(mesh, spectral::eigenvector(eigs, export_index, eigs.mesh_fingerprint, l_name));
+          render::format_field_ply(mesh, spectral::eigenvector(eigs, export_index, eigs.mesh_fingerprint, l_name));
       io::write_file_atomically(export_ply[1], ply);
       return;
     }
@@ -199,41 +150,14 @@ int main(int argc, char** argv) {
     if (output != "-" && (output == laplacian_path || output == mass_path))
       throw UsageError("-o " + output + " would overwrite an input");
 
-    const io::MatrixFile stiffness = io::parse_matrix_market(input, l_name);
-    require_square(stiffness.matrix, l_name);
-    if (metadata_value(stiffness, "kind") == "mass")
-      throw InputError(l_name + ": is a mass matrix (%ssq kind=mass); give the stiffness matrix first and the mass "
-                                "with --mass");
-    if (!declared_symmetric(input)) require_symmetric(stiffness.matrix, l_name);
+    std::optional<std::string> mass_bytes;
+    const std::string m_name = mass_path.empty() ? "" : io::display_name(mass_path);
+    if (!mass_path.empty()) mass_bytes = io::read_file(mass_path);
+    const spectral::LaplacianInput matrices = spectral::parse_laplacian_input(input, l_name, mass_bytes, m_name);
+    const io::MatrixFile& stiffness = matrices.stiffness;
+    const std::optional<io::MatrixFile>& mass = matrices.mass;
     const int n = static_cast<int>(stiffness.matrix.rows());
-    const std::string fingerprint = metadata_value(stiffness, "fingerprint");
-
-    std::optional<io::MatrixFile> mass;
-    std::string m_name;
-    bool mass_symmetric = false;
-    if (!mass_path.empty()) {
-      m_name = io::display_name(mass_path);
-      const std::string mass_bytes = io::read_file(mass_path);
-      mass = io::parse_matrix_market(mass_bytes, m_name);
-      mass_symmetric = declared_symmetric(mass_bytes);
-      require_square(mass->matrix, m_name);
-      if (mass->matrix.rows() != n)
-        throw InputError(m_name + ": mass matrix is " + std::to_string(mass->matrix.rows()) + " x " +
-                         std::to_string(mass->matrix.cols()) + " but " + l_name + " is " + std::to_string(n) + " x " +
-                         std::to_string(n));
-      if (metadata_value(*mass, "kind") == "stiffness")
-        throw InputError(m_name + ": is a stiffness matrix (%ssq kind=stiffness), not a mass matrix");
-      const std::string mass_fingerprint = metadata_value(*mass, "fingerprint");
-      if (!fingerprint.empty() && !mass_fingerprint.empty() && fingerprint != mass_fingerprint)
-        throw InputError(m_name + ": made from another mesh than " + l_name + " (fingerprint " + mass_fingerprint +
-                         ", but " + l_name + " has " + fingerprint + ")");
-      if (!mass_symmetric) require_symmetric(mass->matrix, m_name);
-      const Eigen::VectorXd diagonal = mass->matrix.diagonal();
-      for (int i = 0; i < n; ++i)
-        if (!(diagonal(i) > 0))
-          throw InputError(m_name + ": mass matrix has a non-positive diagonal entry " + std::to_string(diagonal(i)) +
-                           " at row " + std::to_string(i + 1));
-    }
+    const std::string& fingerprint = matrices.fingerprint;
     std::optional<mesh::TriMesh> mesh;
     if (export_index >= 0) mesh = load_export_mesh(export_mesh, fingerprint, n, l_name);
     if (k >= n)
@@ -305,7 +229,7 @@ int main(int argc, char** argv) {
         table ? format_eigenvalue_table(eigs) : spectral::format_eigen_file(eigs, binary || binary_name);
     const std::string format_seconds = seconds(format_start);
     const std::string ply =
-        mesh ? format_eigenvector_ply(*mesh, spectral::eigenvector(eigs, export_index, fingerprint, l_name)) : "";
+        mesh ? render::format_field_ply(*mesh, spectral::eigenvector(eigs, export_index, fingerprint, l_name)) : "";
     const auto start = std::chrono::steady_clock::now();
     io::write_file_atomically(output, payload);
     log::info("wrote " + io::display_name(output, true) + " (" + std::to_string(payload.size()) + " bytes): formatted in " +
