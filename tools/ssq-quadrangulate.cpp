@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
       for (const auto& failure : report.failures) reasons += (reasons.empty() ? "" : "; ") + failure;
       log::warning(options.output + ": the quad mesh is not valid (" + reasons + "); see ssq-quality(1)");
     }
+    if (const std::optional<std::string> off = pipeline::target_warning(report))
+      log::warning(options.output + ": " + *off);
     if (const std::optional<std::string> far = pipeline::distance_warning(report.figures))
       log::warning(options.output + ": " + *far);
     char time[64];

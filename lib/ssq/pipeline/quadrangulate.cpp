@@ -952,6 +952,25 @@ std::optional<std::string> distance_warning(const ResultFigures& f) {
   return std::string(line);
 }
 
+std::optional<std::string> target_warning(const QuadrangulateReport& report) {
+  const long quads = report.figures.quads, target = report.target_faces;
+  if (target <= 0 || std::abs(quads - target) <= kTargetTolerance * target) return std::nullopt;
+  const bool fewer = quads < target;
+  char line[320];
+  int length = std::snprintf(line, sizeof line, "%ld quads, %.0f %% %s than the %ld asked for", quads,
+                             100.0 * std::abs(quads - target) / target, fewer ? "fewer" : "more", target);
+  const int n = report.grid_density, other = fewer ? n + 1 : n - 1;
+  if (n > 0 && other > 0 && quads % (n * n) == 0) {
+    const long patches = quads / (n * n);
+    length += std::snprintf(line + length, sizeof line - length,
+                            ": the chosen complex's %ld patches give %ld quads at %dx%d each, %ld at %dx%d", patches,
+                            quads, n, n, patches * other * other, other, other);
+  }
+  std::snprintf(line + length, sizeof line - length,
+                "; validity and closeness to the input come before the target (see ssq-quadrangulate(1))");
+  return std::string(line);
+}
+
 int default_target_faces(int input_vertices) {
   return std::max(kLeastSamplingFaces, static_cast<int>(std::lround(0.6 * input_vertices)));
 }

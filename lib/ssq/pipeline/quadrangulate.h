@@ -81,6 +81,13 @@ std::string describe(const ResultFigures& figures);
 // short is worth a warning. None otherwise.
 std::optional<std::string> distance_warning(const ResultFigures& figures);
 
+struct QuadrangulateReport;
+
+// When the output's quads are more than 15 % off the face target, by how much
+// and what the grid allowed: N × N quads per patch move in steps of
+// (N + 1)² / N², and a valid result off target is kept over an invalid one on it.
+std::optional<std::string> target_warning(const QuadrangulateReport& report);
+
 struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
