@@ -81,13 +81,6 @@ std::string describe(const ResultFigures& figures);
 // short is worth a warning. None otherwise.
 std::optional<std::string> distance_warning(const ResultFigures& figures);
 
-struct QuadrangulateReport;
-
-// When the output's quads are more than 15 % off the face target, by how much
-// and what the grid allowed: N × N quads per patch move in steps of
-// (N + 1)² / N², and a valid result off target is kept over an invalid one on it.
-std::optional<std::string> target_warning(const QuadrangulateReport& report);
-
 struct QuadrangulateReport {
   std::vector<StageRecord> stages;
   int target_faces = 0;
@@ -108,6 +101,11 @@ struct QuadrangulateReport {
   std::vector<std::string> failures;  // its reasons when not valid
   ResultFigures figures;              // of the output
 };
+
+// When the output's quads are more than 15 % off the face target, by how much
+// and what the grid allowed: N × N quads per patch move in steps of
+// (N + 1)² / N², and a valid result off target is kept over an invalid one on it.
+std::optional<std::string> target_warning(const QuadrangulateReport& report);
 
 // A stage that exited non-zero: its status becomes the driver's.
 class StageFailed : public Error {

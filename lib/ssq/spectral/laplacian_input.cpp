@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 #include "ssq/util/errors.h"
 
@@ -65,7 +66,7 @@ LaplacianInput parse_laplacian_input(const std::string& stiffness_bytes, const s
   input.fingerprint = metadata_value(input.stiffness, "fingerprint");
   if (!mass_bytes) return input;
 
-  const io::MatrixFile mass = parse_square_symmetric(*mass_bytes, mass_name);
+  io::MatrixFile mass = parse_square_symmetric(*mass_bytes, mass_name);
   const Eigen::Index n = input.stiffness.matrix.rows();
   if (mass.matrix.rows() != n)
     throw InputError(mass_name + ": mass matrix is " + std::to_string(mass.matrix.rows()) + " x " +
@@ -82,7 +83,7 @@ LaplacianInput parse_laplacian_input(const std::string& stiffness_bytes, const s
     if (!(diagonal(i) > 0))
       throw InputError(mass_name + ": mass matrix has a non-positive diagonal entry " + std::to_string(diagonal(i)) +
                        " at row " + std::to_string(i + 1));
-  input.mass = mass;
+  input.mass = std::move(mass);
   return input;
 }
 
