@@ -946,8 +946,8 @@ std::optional<std::string> distance_warning(const ResultFigures& f) {
   if (f.hausdorff <= kAcceptableHausdorff) return std::nullopt;
   char line[256];
   std::snprintf(line, sizeof line,
-                "the quads are up to %.2f %% of the bounding-box diagonal from the input, at (%.6g, %.6g, %.6g): a "
-                "part thinner than the quads, or squeezed by the charts, is cut short there",
+                "the quads are up to %.2f %% of the bounding-box diagonal from the input, at (%.6g, %.6g, %.6g): "
+                "they do not follow a part there thinner than the quads or squeezed by the charts",
                 100 * f.hausdorff, f.farthest[0], f.farthest[1], f.farthest[2]);
   return std::string(line);
 }
