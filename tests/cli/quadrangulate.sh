@@ -130,9 +130,7 @@ awk '/^v / && !pulled { print "v", 2.5 * $2, 2.5 * $3, 2.5 * $4; pulled = 1; nex
 ssq-quadrangulate spike.obj -o spike.quads.obj --target-faces 300 --keep spikework 2>spike.err ||
   fail "ssq-quadrangulate on the spike failed"
 for run in again:againwork:driver.err spike:spikework:spike.err; do
-  IFS=: read -r name work log <<EOF_RUN
-$run
-EOF_RUN
+  IFS=: read -r name work log <<<"$run"
   jq -e --slurpfile q "$work/quality.json" '.result.quads == $q[0].quad.faces and
       .result.extraordinary_vertices == $q[0].valence.extraordinary and
       .result.hausdorff_relative == $q[0].distance.hausdorff_relative and .result.angle_sigma == $q[0].angles.sigma' \

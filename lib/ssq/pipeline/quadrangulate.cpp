@@ -526,15 +526,7 @@ io::Json measure(Runner& run, const QuadrangulateOptions& options, const std::st
   return io::read_document(run.file(name), "quality");
 }
 
-// The result measured against the input (quality.json): its verdict is the report's.
-io::Json measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
-                        const std::string& quads, QuadrangulateReport& report) {
-  io::Json quality = measure(run, options, input, quads, "quality of the result", "quality.json");
-  report.valid = quality["valid"].get<bool>();
-  report.failures = quality["failures"].get<std::vector<std::string>>();
-  return quality;
-}
-
+// The figures the closing line and pipeline.json give, from ssq-quality's report.
 ResultFigures result_figures(const io::Json& quality) {
   ResultFigures f;
   f.quads = quality["quad"]["faces"].get<long>();
@@ -548,6 +540,16 @@ ResultFigures result_figures(const io::Json& quality) {
                              : distance["quad_to_input"];
   f.farthest = side["farthest"].get<std::array<double, 3>>();
   return f;
+}
+
+// The result measured against the input (quality.json): its verdict is the report's.
+io::Json measure_result(Runner& run, const QuadrangulateOptions& options, const std::string& input,
+                        const std::string& quads, QuadrangulateReport& report) {
+  io::Json quality = measure(run, options, input, quads, "quality of the result", "quality.json");
+  report.valid = quality["valid"].get<bool>();
+  report.failures = quality["failures"].get<std::vector<std::string>>();
+  report.figures = result_figures(quality);
+  return quality;
 }
 
 // The measured result copied to the output; with --require-valid an invalid
@@ -629,6 +631,7 @@ std::optional<Result> larger_target(Runner& run, const QuadrangulateOptions& opt
     report.valid = true;
     report.failures.clear();
     run.copy(folder + "/quality.json", run.file("quality.json"));
+    report.figures = result_figures(io::read_document(run.file("quality.json"), "quality"));
     return raised;
   }
   log::info("no larger target gave a valid quad mesh: the result at " + std::to_string(report.target_faces) +
@@ -1039,7 +1042,6 @@ QuadrangulateReport quadrangulate(const QuadrangulateOptions& options) {
     if (std::optional<Result> raised = larger_target(run, options, input, result, quality, report))
       result = std::move(*raised);
   deliver(run, options, result, report);
-  report.figures = result_figures(io::read_document(run.file("quality.json"), "quality"));
   io::write_file_atomically(run.file("commands.sh"), run.script());
   chmod(run.file("commands.sh").c_str(), 0755);
   io::write_document(run.file("pipeline.json"), to_json(report));

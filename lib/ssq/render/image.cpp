@@ -19,10 +19,6 @@ int hex_digit(char c) {
   return -1;
 }
 
-unsigned char to_byte(float x) {
-  return static_cast<unsigned char>(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f);
-}
-
 struct PngSink {
   std::string bytes;
   std::string error;

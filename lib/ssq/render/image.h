@@ -1,6 +1,7 @@
 #pragma once
 // Colours, an RGBA image and its PNG encoding. Everything here is
 // deterministic: the same pixels always give the same bytes.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -11,6 +12,9 @@ namespace ssq::render {
 struct Color {
   float r = 0, g = 0, b = 0, a = 1;
 };
+
+// A channel in [0, 1] as an 8-bit value (clamped, rounded), as PNG, SVG and PLY colours store it.
+inline unsigned char to_byte(float x) { return static_cast<unsigned char>(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 inline Color mix(const Color& x, const Color& y, float t) {
   return {x.r + (y.r - x.r) * t, x.g + (y.g - x.g) * t, x.b + (y.b - x.b) * t, x.a + (y.a - x.a) * t};

@@ -229,8 +229,7 @@ Primitive label(Eigen::Vector2d at, const Color& color, double size, std::string
 
 std::string hex(const Color& c) {
   char text[8];
-  auto byte = [](float x) { return static_cast<int>(std::clamp(x, 0.0f, 1.0f) * 255.0f + 0.5f); };
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", to_byte(c.r), to_byte(c.g), to_byte(c.b));
   return text;
 }
 
